@@ -1,0 +1,26 @@
+#pragma once
+/// @file
+/// A gripper's path on the tray as the planner produces it and the motion layer consumes it:
+/// contact points in the tray plane with approach angles (see model/gripper.hpp for the frames).
+
+#include <cstdint>
+#include <vector>
+
+#include <wrench_balancing/core/types.hpp>
+
+namespace wrench_balancing::planning {
+
+/// One contact configuration: fingertips at p_T (tray plane, [m]), approach angle theta [rad].
+struct ContactWaypoint {
+  Vector2 p_T = Vector2::Zero();
+  double theta = 0.0;
+};
+
+/// A sliding path of one gripper: consecutive waypoints are joined by straight slides with the
+/// angle changing along the shortest circular arc.
+using ContactPath = std::vector<ContactWaypoint>;
+
+/// Which arm / gripper: 1 or 2 in the paper's notation (index 0 or 1 in arrays).
+enum class Arm : std::uint8_t { kFirst = 0, kSecond = 1 };
+
+}  // namespace wrench_balancing::planning

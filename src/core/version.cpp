@@ -1,0 +1,7 @@
+#include <wrench_balancing/core/version.hpp>
+
+namespace wrench_balancing {
+
+const char* version() noexcept { return WRENCH_BALANCING_VERSION_STRING; }
+
+}  // namespace wrench_balancing

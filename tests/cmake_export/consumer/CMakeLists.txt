@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.21)
+project(wrench_balancing_consumer LANGUAGES CXX)
+find_package(wrench_balancing 0.1 REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE wrench_balancing::wrench_balancing)
