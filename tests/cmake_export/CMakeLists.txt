@@ -3,11 +3,17 @@
 if(NOT WRENCH_BALANCING_INSTALL)
   return()
 endif()
+# A sanitized build installs an instrumented archive: the consumer must link the same runtimes.
+set(consumer_flags "")
+if(WRENCH_BALANCING_SANITIZE)
+  set(consumer_flags "-fsanitize=address,undefined")
+endif()
 add_test(NAME cmake_export.InstallAndConsume
   COMMAND ${CMAKE_COMMAND}
     -DBUILD_DIR=${PROJECT_BINARY_DIR}
     -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/work
     -DBUILD_TYPE=$<CONFIG>
+    "-DCONSUMER_CXX_FLAGS=${consumer_flags}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
 set_tests_properties(cmake_export.InstallAndConsume PROPERTIES LABELS cmake_export TIMEOUT 600)

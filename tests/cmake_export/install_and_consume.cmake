@@ -13,7 +13,8 @@ endfunction()
 run_step(${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${prefix}")
 run_step(${CMAKE_COMMAND} -S "${CONSUMER_SOURCE_DIR}" -B "${WORK_DIR}/consumer"
          -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=${BUILD_TYPE}
-         -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF)
+         -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF "-DCMAKE_CXX_FLAGS=${CONSUMER_CXX_FLAGS}"
+         "-DCMAKE_EXE_LINKER_FLAGS=${CONSUMER_CXX_FLAGS}")
 run_step(${CMAKE_COMMAND} --build "${WORK_DIR}/consumer")
 run_step("${WORK_DIR}/consumer/consumer")
 message(STATUS "installed package consumed successfully from ${prefix}")

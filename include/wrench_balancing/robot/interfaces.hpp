@@ -1,0 +1,193 @@
+#pragma once
+/// @file
+/// Abstract robot and sensor interfaces of the cell, shaped like ros2_control's hardware
+/// components: a lifecycle (configure -> activate -> deactivate) and, once active, read() and
+/// write() that return ReturnType::kOk, kError or kDeactivate. State is exchanged through typed
+/// structs, never string keys, so a ros2_control wrapper stays thin. Both the mock backend and
+/// the YuMi adapter implement these.
+///
+/// Timing model: the Balancer runs one control loop on a Clock (250 Hz by default, EGM's rate).
+/// Every tick it reads each sensor's latest sample and writes each arm's joint reference, so
+/// read() and write() are real-time calls: noexcept, no allocation, no blocking. Slow commands
+/// (the gripper over HTTP, hundreds of ms) are requests whose completion is observed in the
+/// component's state on later ticks.
+
+#include <array>
+#include <cstdint>
+#include <string_view>
+
+#include <wrench_balancing/core/types.hpp>
+#include <wrench_balancing/core/wrench.hpp>
+
+namespace wrench_balancing::robot {
+
+/// Result of a hardware call (ros2_control's return_type, plus kDeactivate for "stop using me").
+enum class ReturnType : std::uint8_t { kOk = 0, kError, kDeactivate };
+
+/// Lifecycle of a component (ros2_control's managed-node states).
+enum class LifecycleState : std::uint8_t { kUnconfigured = 0, kInactive, kActive, kFinalized };
+
+constexpr std::string_view to_string(ReturnType r) noexcept {
+  switch (r) {
+    case ReturnType::kOk: return "ok";
+    case ReturnType::kError: return "error";
+    case ReturnType::kDeactivate: return "deactivate";
+  }
+  return "unknown";
+}
+
+/// Time [s] on the cell's clock (simulated or steady wall time; never calendar time).
+using Time = double;
+
+/// Base of every hardware component: the lifecycle.
+class Component {
+ public:
+  virtual ~Component() = default;
+  /// Reads configuration, opens connections; unconfigured -> inactive.
+  virtual ReturnType configure() = 0;
+  /// Starts streaming; inactive -> active. read()/write() are valid only when active.
+  virtual ReturnType activate() = 0;
+  /// Stops streaming safely (arms hold); active -> inactive.
+  virtual ReturnType deactivate() = 0;
+  virtual LifecycleState lifecycle_state() const noexcept = 0;
+  /// Human-readable name for logs ("right arm", "left F/T sensor").
+  virtual std::string_view name() const noexcept = 0;
+};
+
+/// The clock every waiting part of the library takes its time from.
+class Clock {
+ public:
+  virtual ~Clock() = default;
+  virtual Time now() const noexcept = 0;
+  /// Blocks until `t` (wall clock) or advances the simulation to `t` (mock).
+  virtual void sleep_until(Time t) = 0;
+};
+
+inline constexpr int kArmJoints = 7;
+/// Joint positions [rad] (or velocities [rad/s]) of one 7-DOF arm, in chain order
+/// (docs/motion.md maps chain order to ABB axis numbers).
+using JointVector = Eigen::Matrix<double, kArmJoints, 1>;
+
+/// Measured state of an arm.
+struct JointState {
+  Time stamp = 0.0;
+  JointVector position = JointVector::Zero();
+  JointVector velocity = JointVector::Zero();
+};
+
+/// A joint reference for one control tick: position [rad] and feed-forward velocity [rad/s].
+struct JointCommand {
+  JointVector position = JointVector::Zero();
+  JointVector velocity = JointVector::Zero();
+};
+
+/// One 7-DOF arm, streamed joint references (EGM-style position control).
+class Arm : public Component {
+ public:
+  /// Latest measured joint state.
+  virtual ReturnType read(JointState& state) noexcept = 0;
+  /// Joint reference for this tick. The backend rejects (kError) a reference that is not finite,
+  /// outside the joint limits, or a jump the arm cannot follow.
+  virtual ReturnType write(const JointCommand& command) noexcept = 0;
+  /// Stops at the current measured position and holds there (safety stop).
+  virtual ReturnType hold() noexcept = 0;
+};
+
+/// What a gripper is doing.
+enum class GripperMode : std::uint8_t {
+  kUnknown = 0,
+  kHolding,  ///< gripping the tray with the hold force
+  kSliding,  ///< gripping with the reduced sliding force: the fingers can slide on the tray
+  kOpen,     ///< not in contact
+  kMoving,   ///< a command is being carried out (hundreds of ms over RWS)
+  kFault,
+};
+
+constexpr std::string_view to_string(GripperMode m) noexcept {
+  switch (m) {
+    case GripperMode::kUnknown: return "unknown";
+    case GripperMode::kHolding: return "holding";
+    case GripperMode::kSliding: return "sliding";
+    case GripperMode::kOpen: return "open";
+    case GripperMode::kMoving: return "moving";
+    case GripperMode::kFault: return "fault";
+  }
+  return "unknown";
+}
+
+struct GripperState {
+  Time stamp = 0.0;
+  GripperMode mode = GripperMode::kUnknown;
+  double force = 0.0;  ///< grip force currently applied [N]
+  double width = 0.0;  ///< finger opening [m]
+  bool busy = false;   ///< a request is still being carried out
+};
+
+/// A parallel gripper whose commands are slow requests (RWS/HTTP on the YuMi).
+class Gripper : public Component {
+ public:
+  virtual ReturnType read(GripperState& state) noexcept = 0;
+  /// Requests a grip with `force` [N] (hold force). Returns at once; watch state().busy.
+  virtual ReturnType request_grip(double force) noexcept = 0;
+  /// Requests the reduced force [N] at which the fingers slide along the tray while in contact.
+  virtual ReturnType request_slide(double force) noexcept = 0;
+};
+
+/// Quality of a sensor sample.
+enum class SampleStatus : std::uint8_t {
+  kOk = 0,
+  kFault,    ///< the device reported an error (non-zero status word)
+  kMissing,  ///< no sample arrived since the last read (dropout)
+};
+
+/// A raw six-axis sample as the sensor reports it: the wrench the tool side exerts on the
+/// sensor, at the sensor's origin, expressed in the sensor frame S (docs/estimation.md).
+struct WrenchSample {
+  Time stamp = 0.0;
+  std::uint32_t sequence = 0;
+  SampleStatus status = SampleStatus::kMissing;
+  Wrench F_S;  ///< [N, N m]
+};
+
+/// A wrist force-torque sensor (1 kHz stream on the YuMi's OptoForce).
+class WrenchSensor : public Component {
+ public:
+  /// Latest sample; stamp and sequence tell the caller whether it is new.
+  virtual ReturnType read(WrenchSample& sample) noexcept = 0;
+};
+
+/// A tray pose estimate (e.g. AprilTag markers seen by an external camera).
+struct TrayPoseSample {
+  Time stamp = 0.0;
+  bool valid = false;
+  RigidTransform X_BT = RigidTransform::Identity();  ///< pose of the tray frame T in base B
+  Matrix6 covariance = Matrix6::Identity();          ///< of [position; rotation vector] [m, rad]
+};
+
+class TrayPoseSource : public Component {
+ public:
+  virtual ReturnType read(TrayPoseSample& sample) noexcept = 0;
+};
+
+/// The cell as the Balancer sees it: index 0 is arm/gripper/sensor 1 (the right arm, holding
+/// the tray's -x side), index 1 is arm 2 (the left arm, +x side). Non-owning.
+struct Cell {
+  std::array<Arm*, 2> arms{nullptr, nullptr};
+  std::array<Gripper*, 2> grippers{nullptr, nullptr};
+  std::array<WrenchSensor*, 2> sensors{nullptr, nullptr};
+  TrayPoseSource* tray_pose = nullptr;
+  Clock* clock = nullptr;
+
+  bool complete() const noexcept {
+    for (int i = 0; i < 2; ++i) {
+      if (arms[static_cast<std::size_t>(i)] == nullptr ||
+          grippers[static_cast<std::size_t>(i)] == nullptr ||
+          sensors[static_cast<std::size_t>(i)] == nullptr) {
+        return false;
+      }
+    }
+    return tray_pose != nullptr && clock != nullptr;
+  }
+};
+
+}  // namespace wrench_balancing::robot
