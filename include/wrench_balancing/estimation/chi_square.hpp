@@ -14,11 +14,14 @@ namespace wrench_balancing::estimation {
 inline double chi_square_survival(double x, int dof) noexcept {
   if (!(x > 0.0)) return 1.0;
   switch (dof) {
-    case 1: return std::erfc(std::sqrt(0.5 * x));
-    case 2: return std::exp(-0.5 * x);
+    case 1:
+      return std::erfc(std::sqrt(0.5 * x));
+    case 2:
+      return std::exp(-0.5 * x);
     case 3:
       return std::erfc(std::sqrt(0.5 * x)) + std::sqrt(2.0 * x / kPi) * std::exp(-0.5 * x);
-    default: return std::nan("");
+    default:
+      return std::nan("");
   }
 }
 
