@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <wrench_balancing/core/types.hpp>
@@ -18,11 +19,19 @@ namespace wrench_balancing::io {
 
 /// Stroke and fill of a shape; colours are SVG colour strings ("#1f77b4", "none").
 struct SvgStyle {
-  std::string stroke = "#000000";
-  std::string fill = "none";
-  double stroke_width = 1.0;  ///< [px]
-  double opacity = 1.0;
-  std::string dash;           ///< e.g. "4 2"; empty for a solid line
+  SvgStyle(std::string stroke_colour = "#000000", std::string fill_colour = "none",
+           double width = 1.0, double alpha = 1.0, std::string dash_pattern = "")
+      : stroke(std::move(stroke_colour)),
+        fill(std::move(fill_colour)),
+        stroke_width(width),
+        opacity(alpha),
+        dash(std::move(dash_pattern)) {}
+
+  std::string stroke;
+  std::string fill;
+  double stroke_width;  ///< [px]
+  double opacity;
+  std::string dash;  ///< e.g. "4 2"; empty for a solid line
 };
 
 class SvgDocument {
@@ -32,7 +41,8 @@ class SvgDocument {
               double margin_px = 20.0)
       : width_(width_px), height_(height_px), lo_(lo), margin_(margin_px) {
     const Vector2 span = (hi - lo).cwiseMax(Vector2::Constant(1e-12));
-    scale_ = std::min((width_px - 2 * margin_px) / span.x(), (height_px - 2 * margin_px) / span.y());
+    scale_ =
+        std::min((width_px - 2 * margin_px) / span.x(), (height_px - 2 * margin_px) / span.y());
     offset_y_ = height_px - margin_px;
   }
 
@@ -51,8 +61,8 @@ class SvgDocument {
   }
   void line(const Vector2& a, const Vector2& b, const SvgStyle& style) {
     const Vector2 pa = to_px(a), pb = to_px(b);
-    body_ << "<line x1=\"" << pa.x() << "\" y1=\"" << pa.y() << "\" x2=\"" << pb.x()
-          << "\" y2=\"" << pb.y() << "\"" << style_attr(style) << "/>\n";
+    body_ << "<line x1=\"" << pa.x() << "\" y1=\"" << pa.y() << "\" x2=\"" << pb.x() << "\" y2=\""
+          << pb.y() << "\"" << style_attr(style) << "/>\n";
   }
   /// A circle of radius given in pixels (markers keep their size at any zoom).
   void circle_px(const Vector2& centre, double radius_px, const SvgStyle& style) {
@@ -64,8 +74,9 @@ class SvgDocument {
   void ellipse(const Vector2& centre, double a, double b, double angle, const SvgStyle& style) {
     const Vector2 c = to_px(centre);
     body_ << "<ellipse cx=\"" << c.x() << "\" cy=\"" << c.y() << "\" rx=\"" << a * scale_
-          << "\" ry=\"" << b * scale_ << "\" transform=\"rotate(" << -angle * 180.0 / 3.14159265358979323846
-          << " " << c.x() << " " << c.y() << ")\"" << style_attr(style) << "/>\n";
+          << "\" ry=\"" << b * scale_ << "\" transform=\"rotate("
+          << -angle * 180.0 / 3.14159265358979323846 << " " << c.x() << " " << c.y() << ")\""
+          << style_attr(style) << "/>\n";
   }
   void arrow(const Vector2& from, const Vector2& to, const SvgStyle& style) {
     line(from, to, style);
@@ -74,8 +85,8 @@ class SvgDocument {
     const Vector2 n(-d.y(), d.x());
     const double head = 4.0 + 2.0 * style.stroke_width;
     const Vector2 a = pt - head * d + 0.5 * head * n, b = pt - head * d - 0.5 * head * n;
-    body_ << "<polygon points=\"" << pt.x() << "," << pt.y() << " " << a.x() << "," << a.y()
-          << " " << b.x() << "," << b.y() << "\" fill=\"" << style.stroke << "\"/>\n";
+    body_ << "<polygon points=\"" << pt.x() << "," << pt.y() << " " << a.x() << "," << a.y() << " "
+          << b.x() << "," << b.y() << "\" fill=\"" << style.stroke << "\"/>\n";
   }
   /// Text at a world point; `anchor` is "start", "middle" or "end".
   void text(const Vector2& at, const std::string& content, double size_px = 12.0,
@@ -117,11 +128,20 @@ class SvgDocument {
     std::string out;
     for (char c : s) {
       switch (c) {
-        case '<': out += "&lt;"; break;
-        case '>': out += "&gt;"; break;
-        case '&': out += "&amp;"; break;
-        case '"': out += "&quot;"; break;
-        default: out += c;
+        case '<':
+          out += "&lt;";
+          break;
+        case '>':
+          out += "&gt;";
+          break;
+        case '&':
+          out += "&amp;";
+          break;
+        case '"':
+          out += "&quot;";
+          break;
+        default:
+          out += c;
       }
     }
     return out;

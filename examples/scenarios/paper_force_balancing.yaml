@@ -1,0 +1,28 @@
+# The paper's force-balancing experiments (Sec. IV-1): beta = 0, alpha = 10, gamma = 1000,
+# d_min = 0.15 m; each grasp stays on its initial side of the tray (preset "sides").
+version: 1
+name: paper_force_balancing
+description: Balance the forces of a 0.3 kg box placed off-centre on the paper's tray.
+tray:
+  size: [0.30, 0.20]      # 300 x 200 mm aluminium plate
+  thickness: 0.002
+  mass: 0.186
+objects:
+  - name: box
+    mass: 0.3
+    height: 0.05
+    box: {centre: [0.06, 0.04], size: [0.06, 0.06], yaw_deg: 0}
+balancing:
+  alpha: 10
+  beta: 0
+  gamma: 1000
+  d_min: 0.15
+  penalty: smooth
+  regions: {preset: sides}
+grasps:
+  initial:
+    - {p: [-0.13, 0.0], theta_deg: 0}     # grasp 1: right arm, the tray's -x side
+    - {p: [0.13, 0.0], theta_deg: 180}    # grasp 2: left arm, the +x side
+estimation:
+  observation_noise: 0.1
+  process_noise: 0.01

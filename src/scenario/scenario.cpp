@@ -1,0 +1,697 @@
+// The YAML scenario reader. Every section has one parse function, listed once in kSections;
+// adding a section means adding its struct to scenario.hpp and one entry here.
+
+#include <wrench_balancing/scenario/scenario.hpp>
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <initializer_list>
+#include <set>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <utility>
+
+namespace wrench_balancing::scenario {
+namespace {
+
+constexpr double kDegree = 3.14159265358979323846 / 180.0;
+
+// Typed access to YAML nodes that reports errors with the key path and the line.
+class Reader {
+ public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& path,
+                         const std::string& problem) const {
+    int line = 0, column = 0;
+    if (node.IsDefined() && node.Mark().line >= 0) {
+      line = node.Mark().line + 1;
+      column = node.Mark().column + 1;
+    }
+    std::ostringstream m;
+    m << "scenario '" << source_ << "': " << (path.empty() ? "<root>" : path);
+    if (line > 0) m << " (line " << line << ", column " << column << ")";
+    m << ": " << problem;
+    throw ScenarioError(m.str(), path, line, column);
+  }
+
+  void expect_map(const YAML::Node& node, const std::string& path) const {
+    if (!node.IsMap()) fail(node, path, "expected a mapping (key: value), got " + kind(node));
+  }
+  void expect_sequence(const YAML::Node& node, const std::string& path) const {
+    if (!node.IsSequence()) fail(node, path, "expected a list, got " + kind(node));
+  }
+
+  // Unknown keys are errors; the message lists what is allowed.
+  void check_keys(const YAML::Node& node, const std::string& path,
+                  std::initializer_list<std::string_view> allowed) const {
+    expect_map(node, path);
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      const std::string key = it->first.Scalar();
+      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+        std::string list;
+        for (std::string_view a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+        fail(it->first, join(path, key), "unknown key (allowed here: " + list + ")");
+      }
+    }
+  }
+
+  double number(const YAML::Node& node, const std::string& path) const {
+    if (!node.IsScalar()) fail(node, path, "expected a number, got " + kind(node));
+    double v = 0.0;
+    try {
+      v = node.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(node, path, "expected a number, got '" + node.Scalar() + "'");
+    }
+    if (!std::isfinite(v)) fail(node, path, "must be finite, got " + node.Scalar());
+    return v;
+  }
+  double non_negative(const YAML::Node& node, const std::string& path) const {
+    const double v = number(node, path);
+    if (v < 0.0) fail(node, path, "must be >= 0, got " + node.Scalar());
+    return v;
+  }
+  double positive(const YAML::Node& node, const std::string& path) const {
+    const double v = number(node, path);
+    if (!(v > 0.0)) fail(node, path, "must be > 0, got " + node.Scalar());
+    return v;
+  }
+  std::int64_t integer(const YAML::Node& node, const std::string& path, std::int64_t lo,
+                       std::int64_t hi) const {
+    if (!node.IsScalar()) fail(node, path, "expected an integer, got " + kind(node));
+    std::int64_t v = 0;
+    try {
+      v = node.as<std::int64_t>();
+    } catch (const YAML::Exception&) {
+      fail(node, path, "expected an integer, got '" + node.Scalar() + "'");
+    }
+    if (v < lo || v > hi) {
+      fail(node, path,
+           "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+               node.Scalar());
+    }
+    return v;
+  }
+  bool boolean(const YAML::Node& node, const std::string& path) const {
+    if (!node.IsScalar()) fail(node, path, "expected true or false, got " + kind(node));
+    try {
+      return node.as<bool>();
+    } catch (const YAML::Exception&) {
+      fail(node, path, "expected true or false, got '" + node.Scalar() + "'");
+    }
+  }
+  std::string string(const YAML::Node& node, const std::string& path) const {
+    if (!node.IsScalar()) fail(node, path, "expected a string, got " + kind(node));
+    return node.Scalar();
+  }
+  std::string choice(const YAML::Node& node, const std::string& path,
+                     std::initializer_list<std::string_view> options) const {
+    const std::string v = string(node, path);
+    if (std::find(options.begin(), options.end(), v) == options.end()) {
+      std::string list;
+      for (std::string_view o : options) list += (list.empty() ? "" : ", ") + std::string(o);
+      fail(node, path, "unknown value '" + v + "' (one of: " + list + ")");
+    }
+    return v;
+  }
+  template <int N>
+  Eigen::Matrix<double, N, 1> vector(const YAML::Node& node, const std::string& path) const {
+    if (!node.IsSequence() || node.size() != static_cast<std::size_t>(N)) {
+      fail(node, path, "expected a list of " + std::to_string(N) + " numbers, got " + kind(node));
+    }
+    Eigen::Matrix<double, N, 1> v;
+    for (int i = 0; i < N; ++i) {
+      v(i) = number(node[static_cast<std::size_t>(i)], path + "[" + std::to_string(i) + "]");
+    }
+    return v;
+  }
+  // A polygon given as a list of [x, y] vertices.
+  model::Polygon2 polygon(const YAML::Node& node, const std::string& path) const {
+    expect_sequence(node, path);
+    if (node.size() < 3) fail(node, path, "a polygon needs at least 3 [x, y] vertices");
+    std::vector<Vector2> vertices;
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      vertices.push_back(vector<2>(node[i], path + "[" + std::to_string(i) + "]"));
+    }
+    try {
+      return model::Polygon2(vertices, path);
+    } catch (const std::invalid_argument& e) {
+      fail(node, path, e.what());
+    }
+  }
+  // `box: {centre, size, yaw | yaw_deg}` -> an oriented rectangle.
+  model::Polygon2 box(const YAML::Node& node, const std::string& path, Vector2* centre_out) const {
+    check_keys(node, path, {"centre", "size", "yaw", "yaw_deg"});
+    const Vector2 centre =
+        node["centre"] ? vector<2>(node["centre"], join(path, "centre")) : Vector2::Zero();
+    if (!node["size"]) fail(node, path, "missing key 'size' ([length, width] in m)");
+    const Vector2 size = vector<2>(node["size"], join(path, "size"));
+    if (!(size.x() > 0.0) || !(size.y() > 0.0)) {
+      fail(node["size"], join(path, "size"), "length and width must be > 0");
+    }
+    if (node["yaw"] && node["yaw_deg"]) fail(node, path, "give yaw [rad] or yaw_deg, not both");
+    double yaw = 0.0;
+    if (node["yaw"]) yaw = number(node["yaw"], join(path, "yaw"));
+    if (node["yaw_deg"]) yaw = number(node["yaw_deg"], join(path, "yaw_deg")) * kDegree;
+    if (centre_out != nullptr) *centre_out = centre;
+    return model::Polygon2::oriented_rectangle(centre, size.x(), size.y(), yaw, path);
+  }
+  // A map holding exactly one of `footprint: [[x, y]...]` or `box: {...}`.
+  model::Polygon2 shape(const YAML::Node& node, const std::string& path,
+                        Vector2* centre_out) const {
+    const bool has_footprint = static_cast<bool>(node["footprint"]);
+    const bool has_box = static_cast<bool>(node["box"]);
+    if (has_footprint == has_box) fail(node, path, "needs exactly one of 'footprint' and 'box'");
+    if (has_box) return box(node["box"], join(path, "box"), centre_out);
+    model::Polygon2 p = polygon(node["footprint"], join(path, "footprint"));
+    if (centre_out != nullptr) *centre_out = p.centroid();
+    return p;
+  }
+
+  static std::string join(const std::string& path, const std::string& key) {
+    return path.empty() ? key : path + "." + key;
+  }
+  static std::string index(const std::string& path, std::size_t i) {
+    return path + "[" + std::to_string(i) + "]";
+  }
+  static std::string kind(const YAML::Node& node) {
+    switch (node.Type()) {
+      case YAML::NodeType::Null:
+        return "nothing (null)";
+      case YAML::NodeType::Scalar:
+        return "'" + node.Scalar() + "'";
+      case YAML::NodeType::Sequence:
+        return "a list";
+      case YAML::NodeType::Map:
+        return "a mapping";
+      default:
+        return "an undefined value";
+    }
+  }
+
+ private:
+  std::string source_;
+};
+
+// ---- sections ---------------------------------------------------------------------------------
+
+model::PlacedObject parse_object(const Reader& r, const YAML::Node& n, const std::string& path) {
+  r.check_keys(n, path, {"name", "mass", "height", "box", "footprint", "com"});
+  model::PlacedObject o;
+  if (!n["name"]) r.fail(n, path, "missing key 'name'");
+  o.name = r.string(n["name"], Reader::join(path, "name"));
+  if (!n["mass"]) r.fail(n, path, "missing key 'mass' [kg]");
+  o.mass = r.non_negative(n["mass"], Reader::join(path, "mass"));
+  if (n["height"]) o.height = r.non_negative(n["height"], Reader::join(path, "height"));
+  Vector2 centre = Vector2::Zero();
+  o.footprint = r.shape(n, path, &centre);
+  o.com = n["com"] ? r.vector<2>(n["com"], Reader::join(path, "com")) : centre;
+  return o;
+}
+
+void parse_tray(const Reader& r, const YAML::Node& n, const std::string& path, Scenario& s) {
+  r.check_keys(n, path, {"outline", "size", "thickness", "mass", "holes", "features"});
+  model::TrayModel tray = model::TrayModel::paper_tray();
+  if (n["outline"] && n["size"]) r.fail(n, path, "give 'outline' or 'size', not both");
+  if (n["outline"]) tray.outline = r.polygon(n["outline"], Reader::join(path, "outline"));
+  if (n["size"]) {
+    const Vector2 size = r.vector<2>(n["size"], Reader::join(path, "size"));
+    if (!(size.x() > 0.0) || !(size.y() > 0.0)) {
+      r.fail(n["size"], Reader::join(path, "size"), "length and width must be > 0");
+    }
+    tray.outline = model::Polygon2::rectangle(-0.5 * size.x(), -0.5 * size.y(), 0.5 * size.x(),
+                                              0.5 * size.y(), "tray outline");
+  }
+  if (n["thickness"]) tray.thickness = r.positive(n["thickness"], Reader::join(path, "thickness"));
+  if (n["mass"]) tray.mass = r.non_negative(n["mass"], Reader::join(path, "mass"));
+  if (n["holes"]) {
+    const std::string hp = Reader::join(path, "holes");
+    r.expect_sequence(n["holes"], hp);
+    for (std::size_t i = 0; i < n["holes"].size(); ++i) {
+      tray.holes.push_back(r.polygon(n["holes"][i], Reader::index(hp, i)));
+    }
+  }
+  if (n["features"]) {
+    const std::string fp = Reader::join(path, "features");
+    r.expect_sequence(n["features"], fp);
+    for (std::size_t i = 0; i < n["features"].size(); ++i) {
+      const YAML::Node f = n["features"][i];
+      const std::string p = Reader::index(fp, i);
+      r.check_keys(f, p, {"name", "face", "height", "footprint", "box"});
+      model::TrayFeature feature;
+      if (f["name"]) feature.name = r.string(f["name"], Reader::join(p, "name"));
+      if (f["face"]) {
+        feature.face = r.choice(f["face"], Reader::join(p, "face"), {"top", "bottom"}) == "top"
+                           ? model::TrayFace::kTop
+                           : model::TrayFace::kBottom;
+      }
+      if (f["height"]) feature.height = r.non_negative(f["height"], Reader::join(p, "height"));
+      feature.footprint = r.shape(f, p, nullptr);
+      tray.features.push_back(std::move(feature));
+    }
+  }
+  try {
+    tray.validate();
+  } catch (const std::invalid_argument& e) {
+    r.fail(n, path, e.what());
+  }
+  s.tray = std::move(tray);
+}
+
+void parse_gripper(const Reader& r, const YAML::Node& n, const std::string& path, Scenario& s) {
+  r.check_keys(n, path,
+               {"finger_length", "finger_width", "finger_thickness", "palm_length", "palm_width",
+                "max_opening", "max_grip_force", "min_grip_force", "mass"});
+  model::GripperModel& g = s.gripper;
+  auto set = [&](const char* key, double& field) {
+    if (n[key]) field = r.positive(n[key], Reader::join(path, key));
+  };
+  set("finger_length", g.finger_length);
+  set("finger_width", g.finger_width);
+  set("finger_thickness", g.finger_thickness);
+  set("palm_length", g.palm_length);
+  set("palm_width", g.palm_width);
+  set("max_opening", g.max_opening);
+  set("max_grip_force", g.max_grip_force);
+  set("mass", g.mass);
+  if (n["min_grip_force"]) {
+    g.min_grip_force = r.non_negative(n["min_grip_force"], Reader::join(path, "min_grip_force"));
+  }
+  try {
+    g.validate();
+  } catch (const std::invalid_argument& e) {
+    r.fail(n, path, e.what());
+  }
+}
+
+void parse_objects(const Reader& r, const YAML::Node& n, const std::string& path, Scenario& s) {
+  r.expect_sequence(n, path);
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    model::PlacedObject o = parse_object(r, n[i], Reader::index(path, i));
+    if (!names.insert(o.name).second) {
+      r.fail(n[i]["name"], Reader::join(Reader::index(path, i), "name"),
+             "duplicate object name '" + o.name + "'");
+    }
+    s.objects.push_back(std::move(o));
+  }
+}
+
+void parse_load(const Reader& r, const YAML::Node& n, const std::string& path, Scenario& s) {
+  r.check_keys(n, path, {"com", "mass", "f_com"});
+  if (n["mass"] && n["f_com"]) r.fail(n, path, "give 'mass' or 'f_com', not both");
+  if (n["com"]) s.load.com = r.vector<3>(n["com"], Reader::join(path, "com"));
+  if (n["mass"]) s.load.mass = r.positive(n["mass"], Reader::join(path, "mass"));
+  if (n["f_com"]) s.load.f_com = r.vector<3>(n["f_com"], Reader::join(path, "f_com"));
+}
+
+// A region given as one convex polygon [[x, y], ...] or a list of them [[[x, y], ...], ...].
+std::vector<model::Polygon2> parse_pieces(const Reader& r, const YAML::Node& n,
+                                          const std::string& path) {
+  r.expect_sequence(n, path);
+  if (n.size() == 0) r.fail(n, path, "a region needs at least one convex piece");
+  std::vector<model::Polygon2> pieces;
+  const bool single = n[0].IsSequence() && n[0].size() > 0 && n[0][0].IsScalar();
+  if (single) {
+    pieces.push_back(r.polygon(n, path));
+  } else {
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      pieces.push_back(r.polygon(n[i], Reader::index(path, i)));
+    }
+  }
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    if (!pieces[i].is_convex()) {
+      r.fail(single ? n : n[i], single ? path : Reader::index(path, i),
+             "a region piece must be convex (split it into convex pieces)");
+    }
+    if (pieces[i].area() < optimization::GraspRegion::kMinPieceArea) {
+      r.fail(single ? n : n[i], single ? path : Reader::index(path, i),
+             "a region piece is degenerate (area below 1 mm^2)");
+    }
+  }
+  return pieces;
+}
+
+void parse_balancing(const Reader& r, const YAML::Node& n, const std::string& path, Scenario& s) {
+  r.check_keys(n, path,
+               {"alpha", "beta", "gamma", "d_min", "penalty", "cost", "regions", "multistart"});
+  optimization::BalancingWeights& w = s.balancing.weights;
+  auto set = [&](const char* key, double& field) {
+    if (n[key]) field = r.non_negative(n[key], Reader::join(path, key));
+  };
+  set("alpha", w.alpha);
+  set("beta", w.beta);
+  set("gamma", w.gamma);
+  set("d_min", w.d_min);
+  if (n["penalty"]) {
+    w.penalty =
+        r.choice(n["penalty"], Reader::join(path, "penalty"), {"smooth", "paper"}) == "smooth"
+            ? optimization::DistancePenalty::kSmooth
+            : optimization::DistancePenalty::kPaper;
+  }
+  if (n["cost"]) {
+    w.form = r.choice(n["cost"], Reader::join(path, "cost"), {"geometric", "wrench"}) == "geometric"
+                 ? optimization::CostForm::kGeometric
+                 : optimization::CostForm::kWrench;
+  }
+  try {
+    w.validate("balancing");
+  } catch (const std::invalid_argument& e) {
+    r.fail(n, path, e.what());
+  }
+  if (n["regions"]) {
+    const YAML::Node g = n["regions"];
+    const std::string gp = Reader::join(path, "regions");
+    r.check_keys(g, gp,
+                 {"preset", "region1", "region2", "depth", "margin", "min_depth", "max_depth",
+                  "exclude_edges"});
+    RegionsSection& regions = s.balancing.regions;
+    const bool custom = g["region1"] || g["region2"];
+    if (g["preset"]) {
+      regions.preset = r.choice(g["preset"], Reader::join(gp, "preset"),
+                                {"rectangles", "sides", "edge_band", "custom"});
+    } else if (custom) {
+      regions.preset = "custom";
+    }
+    if (regions.preset == "custom") {
+      if (!g["region1"] || !g["region2"]) {
+        r.fail(g, gp, "the custom preset needs both 'region1' and 'region2'");
+      }
+      regions.region1 = parse_pieces(r, g["region1"], Reader::join(gp, "region1"));
+      regions.region2 = parse_pieces(r, g["region2"], Reader::join(gp, "region2"));
+    } else if (custom) {
+      r.fail(g, gp,
+             "region1/region2 need preset 'custom' (or no preset), not '" + regions.preset + "'");
+    }
+    if (g["depth"]) regions.rectangle_depth = r.positive(g["depth"], Reader::join(gp, "depth"));
+    if (g["margin"]) {
+      regions.rectangle_margin = r.non_negative(g["margin"], Reader::join(gp, "margin"));
+    }
+    if (g["min_depth"]) {
+      regions.band_min_depth = r.non_negative(g["min_depth"], Reader::join(gp, "min_depth"));
+    }
+    if (g["max_depth"]) {
+      regions.band_max_depth = r.positive(g["max_depth"], Reader::join(gp, "max_depth"));
+    }
+    if (g["exclude_edges"]) {
+      const YAML::Node e = g["exclude_edges"];
+      const std::string ep = Reader::join(gp, "exclude_edges");
+      if (!e.IsSequence()) r.fail(e, ep, "expected a list of outline edge indices");
+      for (std::size_t i = 0; i < e.size(); ++i) {
+        regions.exclude_edges.push_back(static_cast<std::size_t>(r.integer(
+            e[i], Reader::index(ep, i), 0, static_cast<std::int64_t>(s.tray.outline.size()) - 1)));
+      }
+    }
+  }
+  if (n["multistart"]) {
+    const YAML::Node m = n["multistart"];
+    const std::string mp = Reader::join(path, "multistart");
+    r.check_keys(m, mp, {"starts", "grid_starts", "grid_points", "seed"});
+    auto& ms = s.balancing.multistart;
+    if (m["starts"])
+      ms.random_starts =
+          static_cast<int>(r.integer(m["starts"], Reader::join(mp, "starts"), 0, 1000));
+    if (m["grid_starts"]) {
+      ms.grid_starts =
+          static_cast<int>(r.integer(m["grid_starts"], Reader::join(mp, "grid_starts"), 0, 100));
+    }
+    if (m["grid_points"]) {
+      ms.grid_points =
+          static_cast<int>(r.integer(m["grid_points"], Reader::join(mp, "grid_points"), 1, 100));
+    }
+    if (m["seed"]) {
+      ms.seed = static_cast<std::uint32_t>(
+          r.integer(m["seed"], Reader::join(mp, "seed"), 0, 4294967295LL));
+    }
+  }
+}
+
+void parse_grasps(const Reader& r, const YAML::Node& n, const std::string& path, Scenario& s) {
+  r.check_keys(n, path, {"initial"});
+  if (!n["initial"]) return;
+  const YAML::Node list = n["initial"];
+  const std::string lp = Reader::join(path, "initial");
+  r.expect_sequence(list, lp);
+  if (list.size() != 2) {
+    r.fail(list, lp, "expected exactly 2 grasps (grasp 1: right arm, -x side; grasp 2: left arm)");
+  }
+  std::array<GraspSpec, 2> grasps;
+  for (std::size_t i = 0; i < 2; ++i) {
+    const std::string p = Reader::index(lp, i);
+    r.check_keys(list[i], p, {"p", "theta_deg"});
+    if (!list[i]["p"]) r.fail(list[i], p, "missing key 'p' ([x, y] in m)");
+    grasps[i].p = r.vector<2>(list[i]["p"], Reader::join(p, "p"));
+    if (list[i]["theta_deg"]) {
+      grasps[i].theta = r.number(list[i]["theta_deg"], Reader::join(p, "theta_deg")) * kDegree;
+    } else {
+      grasps[i].theta = i == 0 ? 0.0 : 3.14159265358979323846;  // approach toward the centre
+    }
+  }
+  s.grasps.initial = grasps;
+}
+
+void parse_planning(const Reader& r, const YAML::Node& n, const std::string& path, Scenario& s) {
+  r.check_keys(
+      n, path,
+      {"resolution", "angle_resolution_deg", "obstacle_cost", "strict_obstacles", "ordering"});
+  PlanningSection& p = s.planning;
+  if (n["resolution"]) p.resolution = r.positive(n["resolution"], Reader::join(path, "resolution"));
+  if (n["angle_resolution_deg"]) {
+    p.angle_resolution =
+        r.positive(n["angle_resolution_deg"], Reader::join(path, "angle_resolution_deg")) * kDegree;
+  }
+  if (n["obstacle_cost"]) {
+    p.obstacle_cost = r.number(n["obstacle_cost"], Reader::join(path, "obstacle_cost"));
+    if (p.obstacle_cost < 1.0) {
+      r.fail(n["obstacle_cost"], Reader::join(path, "obstacle_cost"), "must be >= 1");
+    }
+  }
+  if (n["strict_obstacles"]) {
+    p.strict_obstacles = r.boolean(n["strict_obstacles"], Reader::join(path, "strict_obstacles"));
+  }
+  if (n["ordering"]) {
+    p.ordering = r.choice(n["ordering"], Reader::join(path, "ordering"), {"load_aware", "paper"});
+  }
+}
+
+void parse_estimation(const Reader& r, const YAML::Node& n, const std::string& path, Scenario& s) {
+  r.check_keys(n, path, {"observation_noise", "process_noise", "rate_hz"});
+  EstimationSection& e = s.estimation;
+  if (n["observation_noise"]) {
+    e.observation_noise =
+        r.positive(n["observation_noise"], Reader::join(path, "observation_noise"));
+  }
+  if (n["process_noise"]) {
+    e.process_noise = r.non_negative(n["process_noise"], Reader::join(path, "process_noise"));
+  }
+  if (n["rate_hz"]) e.rate = r.positive(n["rate_hz"], Reader::join(path, "rate_hz"));
+}
+
+void parse_robot(const Reader& r, const YAML::Node& n, const std::string& path, Scenario& s) {
+  r.check_keys(n, path, {"payload_kg", "tray_pose"});
+  if (n["payload_kg"])
+    s.robot.payload = r.positive(n["payload_kg"], Reader::join(path, "payload_kg"));
+  if (n["tray_pose"]) {
+    const YAML::Node t = n["tray_pose"];
+    const std::string tp = Reader::join(path, "tray_pose");
+    r.check_keys(t, tp, {"xyz", "rpy"});
+    RigidTransform X_BT = RigidTransform::Identity();
+    if (t["xyz"]) X_BT.translation() = r.vector<3>(t["xyz"], Reader::join(tp, "xyz"));
+    if (t["rpy"]) {
+      const Vector3 rpy = r.vector<3>(t["rpy"], Reader::join(tp, "rpy"));  // R = Rz Ry Rx
+      X_BT.linear() = (Eigen::AngleAxisd(rpy.z(), Vector3::UnitZ()) *
+                       Eigen::AngleAxisd(rpy.y(), Vector3::UnitY()) *
+                       Eigen::AngleAxisd(rpy.x(), Vector3::UnitX()))
+                          .toRotationMatrix();
+    }
+    s.robot.X_BT = X_BT;
+  }
+}
+
+void parse_simulation(const Reader& r, const YAML::Node& n, const std::string& path, Scenario& s) {
+  r.check_keys(n, path, {"seed", "duration_s", "events", "force_noise", "torque_noise"});
+  SimulationSection& sim = s.simulation;
+  if (n["seed"]) {
+    sim.seed = static_cast<std::uint32_t>(
+        r.integer(n["seed"], Reader::join(path, "seed"), 0, 4294967295LL));
+  }
+  if (n["duration_s"]) sim.duration = r.positive(n["duration_s"], Reader::join(path, "duration_s"));
+  if (n["force_noise"]) {
+    sim.force_noise = r.non_negative(n["force_noise"], Reader::join(path, "force_noise"));
+  }
+  if (n["torque_noise"]) {
+    sim.torque_noise = r.non_negative(n["torque_noise"], Reader::join(path, "torque_noise"));
+  }
+  if (n["events"]) {
+    const std::string ep = Reader::join(path, "events");
+    r.expect_sequence(n["events"], ep);
+    for (std::size_t i = 0; i < n["events"].size(); ++i) {
+      const YAML::Node e = n["events"][i];
+      const std::string p = Reader::index(ep, i);
+      r.check_keys(e, p, {"t", "add", "remove"});
+      SimulationEvent event;
+      if (!e["t"]) r.fail(e, p, "missing key 't' [s]");
+      event.t = r.non_negative(e["t"], Reader::join(p, "t"));
+      if (static_cast<bool>(e["add"]) == static_cast<bool>(e["remove"])) {
+        r.fail(e, p, "needs exactly one of 'add' (an object) and 'remove' (an object name)");
+      }
+      if (e["add"]) event.add = parse_object(r, e["add"], Reader::join(p, "add"));
+      if (e["remove"]) event.remove = r.string(e["remove"], Reader::join(p, "remove"));
+      sim.events.push_back(std::move(event));
+    }
+  }
+}
+
+void parse_version(const Reader& r, const YAML::Node& n, const std::string& path, Scenario& s) {
+  s.version = static_cast<int>(r.integer(n, path, 1, 1000));
+  if (s.version != kScenarioFormatVersion) {
+    r.fail(n, path, "this library reads format version " + std::to_string(kScenarioFormatVersion));
+  }
+}
+void parse_name(const Reader& r, const YAML::Node& n, const std::string& path, Scenario& s) {
+  s.name = r.string(n, path);
+}
+void parse_description(const Reader& r, const YAML::Node& n, const std::string& path, Scenario& s) {
+  s.description = r.string(n, path);
+}
+
+using SectionParser = void (*)(const Reader&, const YAML::Node&, const std::string&, Scenario&);
+struct Section {
+  std::string_view key;
+  SectionParser parse;
+  bool required;
+};
+
+// The one list of top-level sections.
+constexpr Section kSections[] = {
+    {"version", parse_version, false},
+    {"name", parse_name, false},
+    {"description", parse_description, false},
+    {"tray", parse_tray, true},
+    {"gripper", parse_gripper, false},
+    {"objects", parse_objects, false},
+    {"load", parse_load, false},
+    {"balancing", parse_balancing, false},
+    {"grasps", parse_grasps, false},
+    {"planning", parse_planning, false},
+    {"estimation", parse_estimation, false},
+    {"robot", parse_robot, false},
+    {"simulation", parse_simulation, false},
+};
+
+Scenario parse_root(const YAML::Node& root, const std::string& source) {
+  const Reader r(source);
+  Scenario s;
+  s.source = source;
+  if (!root.IsMap()) r.fail(root, "", "a scenario is a mapping with at least a 'tray' section");
+  for (auto it = root.begin(); it != root.end(); ++it) {
+    const std::string key = it->first.Scalar();
+    const auto* section = std::find_if(std::begin(kSections), std::end(kSections),
+                                       [&](const Section& sec) { return sec.key == key; });
+    if (section == std::end(kSections)) {
+      std::string list;
+      for (const Section& sec : kSections)
+        list += (list.empty() ? "" : ", ") + std::string(sec.key);
+      r.fail(it->first, key, "unknown section (allowed: " + list + ")");
+    }
+  }
+  for (const Section& sec : kSections) {
+    const YAML::Node node = root[std::string(sec.key)];
+    if (!node) {
+      if (sec.required) r.fail(root, std::string(sec.key), "missing required section");
+      continue;
+    }
+    sec.parse(r, node, std::string(sec.key), s);
+  }
+  return s;
+}
+
+}  // namespace
+
+Scenario load_scenario_string(const std::string& text, const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    const int line = e.mark.line >= 0 ? e.mark.line + 1 : 0;
+    const int column = e.mark.column >= 0 ? e.mark.column + 1 : 0;
+    throw ScenarioError("scenario '" + source + "' (line " + std::to_string(line) + ", column " +
+                            std::to_string(column) + "): YAML syntax error: " + e.msg,
+                        "", line, column);
+  }
+  return parse_root(root, source);
+}
+
+Scenario load_scenario_file(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) throw std::runtime_error("cannot open scenario file '" + path + "'");
+  std::stringstream text;
+  text << file.rdbuf();
+  return load_scenario_string(text.str(), path);
+}
+
+// ---- derived quantities -------------------------------------------------------------------------
+
+model::TrayLoad Scenario::resolved_load() const {
+  model::TrayLoad total = model::combined_load(tray, objects);
+  if (load.com) total.p_com = *load.com;
+  if (load.mass) {
+    total.mass = *load.mass;
+    total.f_com = total.mass * Vector3(0.0, 0.0, -kStandardGravity);
+  }
+  if (load.f_com) {
+    total.f_com = *load.f_com;
+    total.mass = total.f_com.norm() / kStandardGravity;
+  }
+  return total;
+}
+
+optimization::GraspRegions Scenario::grasp_regions() const {
+  const RegionsSection& r = balancing.regions;
+  if (r.preset == "rectangles") {
+    return optimization::rectangle_regions(tray, r.rectangle_depth, r.rectangle_margin);
+  }
+  if (r.preset == "sides") {
+    return optimization::side_regions(tray, gripper, r.band_min_depth, r.band_max_depth,
+                                      r.exclude_edges);
+  }
+  if (r.preset == "edge_band") {
+    const double max_depth = r.band_max_depth > 0.0 ? r.band_max_depth : gripper.finger_length;
+    const auto pieces = optimization::without_pieces(
+        optimization::edge_band_pieces(tray.outline, r.band_min_depth, max_depth), r.exclude_edges);
+    return {optimization::GraspRegion(pieces, "edge_band region1"),
+            optimization::GraspRegion(pieces, "edge_band region2")};
+  }
+  if (r.preset == "custom") {
+    return {optimization::GraspRegion(r.region1, "balancing.regions.region1"),
+            optimization::GraspRegion(r.region2, "balancing.regions.region2")};
+  }
+  throw_invalid_argument("Scenario", "balancing.regions.preset", r.preset, "unknown preset");
+}
+
+optimization::BalancingProblem Scenario::balancing_problem() const {
+  optimization::BalancingProblem problem;
+  const model::TrayLoad total = resolved_load();
+  problem.p_com = total.p_com;
+  problem.f_com = total.f_com;
+  problem.weights = balancing.weights;
+  optimization::GraspRegions regions = grasp_regions();
+  problem.region1 = std::move(regions.region1);
+  problem.region2 = std::move(regions.region2);
+  return problem;
+}
+
+optimization::MultiStartOptions Scenario::multistart_options() const {
+  optimization::MultiStartOptions ms = balancing.multistart;
+  if (grasps.initial)
+    ms.initial = optimization::GraspPair{(*grasps.initial)[0].p, (*grasps.initial)[1].p};
+  return ms;
+}
+
+}  // namespace wrench_balancing::scenario

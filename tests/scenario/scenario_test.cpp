@@ -1,0 +1,172 @@
+// The YAML scenario format: every example file loads, fields land where documented, derived
+// problems are right, and every error names the key path and the line.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include <wrench_balancing/scenario/scenario.hpp>
+
+namespace wrench_balancing::scenario {
+namespace {
+
+const std::string kExamples = std::string(WRENCH_BALANCING_SOURCE_DIR) + "/examples/scenarios/";
+
+// The error a scenario text raises ("no error" when it loads).
+ScenarioError error_of(const std::string& text) {
+  try {
+    load_scenario_string(text, "test.yaml");
+  } catch (const ScenarioError& e) {
+    return e;
+  }
+  return ScenarioError("no error", "", 0, 0);
+}
+
+TEST(Scenario, ExampleFilesLoadAndSolve) {
+  for (const char* name :
+       {"paper_force_balancing.yaml", "paper_torque_balancing.yaml", "paper_both.yaml"}) {
+    SCOPED_TRACE(name);
+    const Scenario s = load_scenario_file(kExamples + name);
+    const optimization::BalancingProblem problem = s.balancing_problem();
+    const optimization::BalancingResult r =
+        optimization::solve_global(problem, s.multistart_options());
+    EXPECT_EQ(to_status(r.status), Status::kOk) << to_string(r.status);
+    EXPECT_TRUE(problem.region1.contains(r.p1));
+    EXPECT_TRUE(problem.region2.contains(r.p2));
+  }
+}
+
+TEST(Scenario, FieldsLandWhereDocumented) {
+  const Scenario s = load_scenario_file(kExamples + "paper_both.yaml");
+  EXPECT_EQ(s.name, "paper_both");
+  EXPECT_NEAR(s.tray.outline.area(), 0.06, 1e-12);
+  EXPECT_DOUBLE_EQ(s.tray.mass, 0.186);
+  EXPECT_DOUBLE_EQ(s.gripper.finger_length, 0.052);
+  ASSERT_TRUE(s.load.com.has_value());
+  EXPECT_EQ(*s.load.com, Vector3(0.04, 0.03, 0.0));
+  EXPECT_DOUBLE_EQ(s.balancing.weights.alpha, 10.0);
+  EXPECT_DOUBLE_EQ(s.balancing.weights.beta, 100.0);
+  EXPECT_EQ(s.balancing.weights.penalty, optimization::DistancePenalty::kSmooth);
+  EXPECT_EQ(s.balancing.regions.preset, "rectangles");
+  ASSERT_TRUE(s.grasps.initial.has_value());
+  EXPECT_NEAR((*s.grasps.initial)[1].theta, M_PI, 1e-15);
+  EXPECT_NEAR(s.planning.angle_resolution, 5.0 * M_PI / 180.0, 1e-15);
+  EXPECT_DOUBLE_EQ(s.estimation.rate, 100.0);
+  EXPECT_DOUBLE_EQ(s.robot.payload, 0.5);
+  EXPECT_EQ(s.simulation.seed, 1u);
+  const model::TrayLoad load = s.resolved_load();
+  EXPECT_EQ(load.p_com, Vector3(0.04, 0.03, 0.0));  // explicit COM overrides the objects
+  EXPECT_NEAR(load.f_com.z(), -0.486 * kStandardGravity, 1e-12);
+}
+
+TEST(Scenario, LoadFromObjectsIsTheMassWeightedCentroid) {
+  const Scenario s = load_scenario_string(R"(
+tray: {size: [0.3, 0.2], mass: 0.2}
+objects:
+  - {name: a, mass: 0.2, box: {centre: [0.1, 0.05], size: [0.02, 0.02]}}
+  - {name: b, mass: 0.4, footprint: [[-0.1, 0], [-0.08, 0], [-0.08, 0.02], [-0.1, 0.02]]}
+  - {name: c, mass: 0.2, box: {centre: [0, 0], size: [0.02, 0.02]}, com: [0.0, -0.05]}
+)");
+  const model::TrayLoad load = s.resolved_load();
+  const double m = 0.2 + 0.2 + 0.4 + 0.2;
+  EXPECT_NEAR(load.mass, m, 1e-15);
+  EXPECT_NEAR(load.p_com.x(), (0.2 * 0.1 + 0.4 * -0.09) / m, 1e-12);
+  EXPECT_NEAR(load.p_com.y(), (0.2 * 0.05 + 0.4 * 0.01 + 0.2 * -0.05) / m, 1e-12);
+  EXPECT_EQ(s.balancing.regions.preset, "rectangles");  // defaults: the paper's setup
+  EXPECT_DOUBLE_EQ(s.balancing.weights.gamma, 1000.0);
+}
+
+TEST(Scenario, PresetsAndCustomRegionsBuildTheirRegions) {
+  const Scenario sides = load_scenario_string("tray: {}\nbalancing: {regions: {preset: sides}}\n");
+  EXPECT_EQ(sides.grasp_regions().region1.size(), 3u);
+  const Scenario band = load_scenario_string(
+      "tray: {}\nbalancing: {regions: {preset: edge_band, max_depth: 0.04}}\n");
+  EXPECT_EQ(band.grasp_regions().region2.size(), 4u);
+  const Scenario custom = load_scenario_string(R"(
+tray: {}
+balancing:
+  regions:
+    region1: [[-0.15, -0.1], [-0.1, -0.1], [-0.1, 0.1], [-0.15, 0.1]]
+    region2:
+      - [[0.1, -0.1], [0.15, -0.1], [0.15, 0.0], [0.1, 0.0]]
+      - [[0.1, 0.0], [0.15, 0.0], [0.15, 0.1], [0.1, 0.1]]
+)");
+  EXPECT_EQ(custom.balancing.regions.preset, "custom");
+  const auto regions = custom.grasp_regions();
+  EXPECT_EQ(regions.region1.size(), 1u);
+  EXPECT_EQ(regions.region2.size(), 2u);
+}
+
+TEST(Scenario, SimulationEventsAndRobotPose) {
+  const Scenario s = load_scenario_string(R"(
+tray: {}
+robot: {payload_kg: 0.6, tray_pose: {xyz: [0.35, 0, 0.3], rpy: [0, 0, 1.5707963267948966]}}
+simulation:
+  seed: 7
+  events:
+    - {t: 1.0, add: {name: cup, mass: 0.2, box: {centre: [0.05, 0], size: [0.05, 0.05]}}}
+    - {t: 3.5, remove: cup}
+)");
+  ASSERT_TRUE(s.robot.X_BT.has_value());
+  EXPECT_NEAR((s.robot.X_BT->linear() * Vector3::UnitX() - Vector3::UnitY()).norm(), 0.0, 1e-12);
+  ASSERT_EQ(s.simulation.events.size(), 2u);
+  EXPECT_EQ(s.simulation.events[0].add->name, "cup");
+  EXPECT_EQ(*s.simulation.events[1].remove, "cup");
+  EXPECT_EQ(s.simulation.seed, 7u);
+}
+
+TEST(Scenario, UnknownKeysNameThePathAndLine) {
+  ScenarioError e = error_of("tray: {}\nbalancing:\n  alpha: 1\n  regions:\n    presett: sides\n");
+  EXPECT_EQ(e.key_path(), "balancing.regions.presett");
+  EXPECT_EQ(e.line(), 5);
+  EXPECT_NE(std::string(e.what()).find("test.yaml"), std::string::npos) << e.what();
+  EXPECT_NE(std::string(e.what()).find("unknown key"), std::string::npos) << e.what();
+  e = error_of("tray: {}\nplaning: {}\n");
+  EXPECT_EQ(e.key_path(), "planing");
+  EXPECT_EQ(e.line(), 2);
+  EXPECT_NE(std::string(e.what()).find("unknown section"), std::string::npos);
+}
+
+TEST(Scenario, WrongTypesAndValuesNameThePathAndLine) {
+  struct Case {
+    const char* text;
+    const char* path;
+    int line;
+    const char* words;
+  };
+  const Case cases[] = {
+      {"tray:\n  mass: heavy\n", "tray.mass", 2, "expected a number"},
+      {"tray:\n  size: [0.3]\n", "tray.size", 2, "list of 2 numbers"},
+      {"tray: {}\nbalancing: {penalty: soft}\n", "balancing.penalty", 2, "one of: smooth, paper"},
+      {"tray: {}\nbalancing:\n  alpha: 0\n  beta: 0\n", "balancing", 3, "alpha + beta = 0"},
+      {"tray: {}\nbalancing:\n  gamma: -5\n", "balancing.gamma", 3, "must be >= 0"},
+      {"tray: {}\ngrasps:\n  initial:\n    - {p: [0, 0]}\n", "grasps.initial", 4, "exactly 2"},
+      {"tray: {}\nobjects:\n  - {name: a, mass: 1}\n", "objects[0]", 3, "footprint' and 'box"},
+      {"tray: {}\nplanning: {strict_obstacles: maybe}\n", "planning.strict_obstacles", 2,
+       "true or false"},
+      {"tray: {}\nbalancing:\n  regions:\n    region1: [[0, 0], [0.1, 0], [0.02, 0.02], [0, 0.1]]\n"
+       "    region2: [[0, 0], [0.1, 0], [0.1, 0.1]]\n",
+       "balancing.regions.region1", 4, "convex"},
+      {"balancing: {alpha: 1}\n", "tray", 1, "missing required section"},
+      {"tray: {}\nload: {com: [0, .nan, 0]}\n", "load.com[1]", 2, "finite"},
+      {"tray: {}\nversion: 2\n", "version", 2, "format version 1"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.text);
+    const ScenarioError e = error_of(c.text);
+    EXPECT_EQ(e.key_path(), c.path) << e.what();
+    EXPECT_EQ(e.line(), c.line) << e.what();
+    EXPECT_NE(std::string(e.what()).find(c.words), std::string::npos) << e.what();
+  }
+}
+
+TEST(Scenario, SyntaxErrorsAndMissingFilesAreReported) {
+  const ScenarioError e = error_of("tray: {size: [0.3, 0.2}\n");
+  EXPECT_GT(e.line(), 0);
+  EXPECT_NE(std::string(e.what()).find("YAML syntax error"), std::string::npos) << e.what();
+  EXPECT_THROW(load_scenario_file("/nonexistent/scenario.yaml"), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace wrench_balancing::scenario
