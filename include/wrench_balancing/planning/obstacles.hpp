@@ -1,0 +1,107 @@
+#pragma once
+/// @file
+/// Obstacles for DMG queries: objects placed on the tray and the other gripper's footprint
+/// (ADDGRIPPEROBSTACLE / REMOVEGRIPPEROBSTACLE of Algorithm 1). An obstacle is a footprint in
+/// the tray plane [m]; an edge of the DMG "crosses" it when the swept finger body or palm
+/// (footprint.hpp) touches it at every angle of the edge's sweep. Heights are not used: an
+/// object on the top face blocks the top finger wherever its footprint is, and the palm where the
+/// footprint overhangs the tray (conservative: a low object under a raised palm still counts).
+/// The obstacle set is passed to each query; the graph itself is never modified.
+
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <wrench_balancing/core/assert.hpp>
+#include <wrench_balancing/core/types.hpp>
+#include <wrench_balancing/model/gripper.hpp>
+#include <wrench_balancing/model/polygon.hpp>
+#include <wrench_balancing/model/tray.hpp>
+#include <wrench_balancing/planning/footprint.hpp>
+
+namespace wrench_balancing::planning {
+
+/// What an obstacle is, for reports.
+enum class ObstacleKind { kObject, kGripper };
+
+struct Obstacle {
+  std::string name;
+  ObstacleKind kind = ObstacleKind::kObject;
+  model::Polygon2 footprint;  ///< in the tray plane [m]
+  Aabb bounds;                ///< bounding box of `footprint` [m]
+  PreparedPolygon prepared;   ///< `footprint` prepared for the collision tests
+};
+
+/// How a query treats an edge that crosses an obstacle.
+enum class ObstaclePolicy {
+  kRemove,   ///< strict: the edge is not traversable
+  kPenalize  ///< the paper's choice: the edge's cost is multiplied by `penalty_factor`
+};
+
+/// A set of obstacles for one query.
+class ObstacleSet {
+ public:
+  /// Adds an arbitrary footprint [m].
+  void add(std::string name, ObstacleKind kind, model::Polygon2 footprint) {
+    Obstacle o;
+    o.name = std::move(name);
+    o.kind = kind;
+    o.bounds = aabb_of(footprint);
+    o.prepared = PreparedPolygon(footprint);
+    o.footprint = std::move(footprint);
+    obstacles_.push_back(std::move(o));
+  }
+  /// Adds an object standing on the tray's top face.
+  void add_object(const model::PlacedObject& object) {
+    add(object.name, ObstacleKind::kObject, object.footprint);
+  }
+  void add_objects(const std::vector<model::PlacedObject>& objects) {
+    for (const auto& o : objects) add_object(o);
+  }
+  /// ADDGRIPPEROBSTACLE: the holding gripper's finger body and palm at grasp (p, theta), grown
+  /// by `clearance` [m].
+  void add_gripper(const model::GripperModel& gripper, const Vector2& p, double theta,
+                   double clearance = 0.0) {
+    if (!(clearance >= 0.0) || !std::isfinite(clearance)) {
+      throw_invalid_argument("ObstacleSet::add_gripper", "clearance", clearance,
+                             "must be non-negative and finite");
+    }
+    const auto shapes = gripper_footprint(gripper, p, theta, clearance);
+    add("gripper finger", ObstacleKind::kGripper, shapes[0]);
+    add("gripper palm", ObstacleKind::kGripper, shapes[1]);
+  }
+  /// REMOVEGRIPPEROBSTACLE: drops every gripper obstacle, keeps the objects.
+  void remove_grippers() {
+    std::vector<Obstacle> kept;
+    for (auto& o : obstacles_) {
+      if (o.kind != ObstacleKind::kGripper) kept.push_back(std::move(o));
+    }
+    obstacles_ = std::move(kept);
+  }
+
+  std::size_t size() const noexcept { return obstacles_.size(); }
+  bool empty() const noexcept { return obstacles_.empty(); }
+  const std::vector<Obstacle>& obstacles() const noexcept { return obstacles_; }
+
+  /// True when the convex shape touches any obstacle.
+  bool hits(const ConvexShape& shape) const noexcept {
+    const Aabb box = shape.bounds();
+    for (const Obstacle& o : obstacles_) {
+      if (o.prepared.touches(shape, box)) return true;
+    }
+    return false;
+  }
+  /// True when some obstacle's bounding box overlaps `box`.
+  bool may_hit(const Aabb& box) const noexcept {
+    for (const Obstacle& o : obstacles_) {
+      if (box.overlaps(o.bounds)) return true;
+    }
+    return false;
+  }
+
+ private:
+  std::vector<Obstacle> obstacles_;
+};
+
+}  // namespace wrench_balancing::planning

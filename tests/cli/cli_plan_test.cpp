@@ -1,0 +1,115 @@
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/cli_runner.hpp"
+
+namespace wrench_balancing {
+namespace {
+
+using testing::run_cli;
+
+std::string write_file(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream file(path);
+  std::stringstream s;
+  s << file.rdbuf();
+  return s.str();
+}
+
+const char* const kScenario = R"(name: cli plan test
+tray: {size: [0.30, 0.20]}
+load: {com: [0.03, 0.0, 0.0], mass: 0.4}
+objects:
+  - {name: cup, mass: 0.2, height: 0.08, box: {centre: [0.0, -0.075], size: [0.03, 0.03]}}
+grasps:
+  initial:
+    - {p: [-0.13, 0.0], theta_deg: 0}
+    - {p: [0.13, 0.0], theta_deg: 180}
+planning: {resolution: 0.01, angle_resolution_deg: 10}
+)";
+
+TEST(CliPlan, PlansToExplicitTargetsAndExportsTheGraph) {
+  const std::string scenario = write_file("plan_scenario.yaml", kScenario);
+  const std::string svg = ::testing::TempDir() + "plan.svg";
+  const std::string dmg = ::testing::TempDir() + "plan_dmg.json";
+  const auto run = run_cli({"plan", "--scenario", scenario, "--target1", "-0.06", "-0.09",
+                            "--target2", "0.11", "0.09", "--svg", svg, "--export-dmg", dmg});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto out = nlohmann::json::parse(run.out);
+  ASSERT_EQ(out.at("status"), "ok") << run.out;
+  EXPECT_EQ(out.at("targets").at("source"), "command line");
+  ASSERT_EQ(out.at("order").size(), 2u);
+  EXPECT_NE(out.at("order")[0], out.at("order")[1]);
+  const bool swapped = out.at("swapped_targets").get<bool>();
+  for (int i = 0; i < 2; ++i) {
+    const auto& g = out.at("grippers")[static_cast<std::size_t>(i)];
+    const auto& path = g.at("path");
+    ASSERT_EQ(path.at("positions").size(), path.at("angles").size());
+    EXPECT_EQ(path.at("size").get<std::size_t>(), path.at("nodes").size());
+    EXPECT_GT(path.at("length").get<double>(), 0.0);
+    const auto last = path.at("positions").back();
+    const bool to_first = (i == 0) != swapped;
+    EXPECT_NEAR(last[0].get<double>(), to_first ? -0.06 : 0.11, 1e-12);
+    EXPECT_NEAR(last[1].get<double>(), to_first ? -0.09 : 0.09, 1e-12);
+    EXPECT_LE(g.at("peak_load").get<double>(), g.at("load_limit").get<double>());
+  }
+  // The exported graph has the nodes the plan reports, with units and intervals.
+  const auto graph = nlohmann::json::parse(read_file(dmg));
+  EXPECT_EQ(graph.at("units").at("length"), "m");
+  EXPECT_EQ(graph.at("nodes").size(), out.at("dmg").at("nodes").get<std::size_t>());
+  EXPECT_EQ(graph.at("edges").size(), out.at("dmg").at("edges").get<std::size_t>());
+  EXPECT_TRUE(graph.at("nodes")[0].at("angles").contains("width"));
+  const std::string picture = read_file(svg);
+  EXPECT_EQ(picture.rfind("<?xml", 0), 0u);
+  EXPECT_NE(picture.find("gripper 1"), std::string::npos);
+}
+
+TEST(CliPlan, UsesTheOptimiserWithoutTargets) {
+  const std::string scenario = write_file("plan_scenario_opt.yaml", kScenario);
+  const auto run = run_cli({"plan", "--scenario", scenario, "--ordering", "paper"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto out = nlohmann::json::parse(run.out);
+  EXPECT_EQ(out.at("ordering"), "paper");
+  EXPECT_EQ(out.at("targets").at("source").get<std::string>().rfind("optimizer", 0), 0u);
+  EXPECT_TRUE(out.at("status") == "ok" || out.contains("message")) << run.out;
+}
+
+TEST(CliPlan, BadInputExitsWithCodeTwoAndSaysWhy) {
+  const std::string scenario = write_file("plan_scenario_bad.yaml", kScenario);
+  auto run = run_cli({"plan", "--scenario", scenario, "--target1", "0.0", "-0.09"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("--target2"), std::string::npos) << run.err;
+  run = run_cli({"plan", "--scenario", ::testing::TempDir() + "does_not_exist.yaml"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("does_not_exist.yaml"), std::string::npos) << run.err;
+  const std::string no_grasps = write_file("plan_no_grasps.yaml", "tray: {size: [0.3, 0.2]}\n");
+  run = run_cli(
+      {"plan", "--scenario", no_grasps, "--target1", "0", "-0.09", "--target2", "0", "0.09"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("grasps.initial"), std::string::npos) << run.err;
+}
+
+TEST(CliPlan, UnreachableTargetReportsTheStatusInJson) {
+  const std::string scenario = write_file("plan_scenario_far.yaml", kScenario);
+  // The tray's centre is deeper than the fingers reach.
+  const auto run = run_cli(
+      {"plan", "--scenario", scenario, "--target1", "0.0", "0.0", "--target2", "0.11", "0.09"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto out = nlohmann::json::parse(run.out);
+  EXPECT_EQ(out.at("status"), "infeasible");
+  EXPECT_NE(out.at("message").get<std::string>().find("p1*"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace wrench_balancing
