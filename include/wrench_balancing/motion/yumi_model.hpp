@@ -1,0 +1,164 @@
+#pragma once
+/// @file
+/// Kinematic model of the ABB YuMi (IRB 14000), both arms, from ../shared/facts/yumi.md: the
+/// seven revolute joints of each arm in chain order, the SmartGripper mount, the optional wrist
+/// F/T sensor, and the tool centre point (TCP, frame G of docs/conventions.md) between the
+/// finger pads. Math only: no network code. Base frame B = `yumi_body`.
+///
+/// Arm numbering: the paper's gripper/arm 1 (planning::Arm::kFirst) is the RIGHT arm, holding
+/// the tray's -x side; arm 2 (kSecond) is the LEFT arm at the tray's +x side.
+///
+/// Joint naming: our API uses chain order (index 0..6). ABB numbers the axes differently: the
+/// third joint in the chain is ABB axis 7. kYumiAbbAxis maps chain index -> ABB axis number.
+
+#include <array>
+#include <string>
+
+#include <wrench_balancing/core/angles.hpp>
+#include <wrench_balancing/motion/kinematic_chain.hpp>
+#include <wrench_balancing/planning/contact_path.hpp>
+
+namespace wrench_balancing::motion {
+
+/// Number of joints of one YuMi arm.
+inline constexpr int kYumiJoints = 7;
+using ArmChain = KinematicChain<kYumiJoints>;
+/// Joint positions of one arm in chain order [rad].
+using JointVector = ArmChain::JointVector;
+
+/// ABB axis number of each chain joint (chain index 0..6 -> axes 1, 2, 7, 3, 4, 5, 6).
+inline constexpr std::array<int, kYumiJoints> kYumiAbbAxis = {1, 2, 7, 3, 4, 5, 6};
+
+/// Link 7 (flange) -> gripper base: 7 mm along z, then a half turn about z (facts/yumi.md §2).
+inline constexpr double kYumiGripperMountZ = 0.007;
+/// Extra length of the wrist F/T sensor between link 7 and the gripper along link 7's z [m].
+inline constexpr double kYumiFtSensorLength = 0.066;
+/// TCP offset from the gripper base along its z axis [m]: the centre of the finger pads. The
+/// finger joints sit at z = 0.0837 and the 52 mm fingers end at about 0.136 m; the pads' contact
+/// centre is taken 6 mm behind the tips, where a tray edge pinched "at the fingertips" lies.
+inline constexpr double kYumiTcpOffsetZ = 0.130;
+
+/// Which physical YuMi arm.
+enum class YumiSide { kRight, kLeft };
+
+/// The physical arm that plays the paper's arm 1 / arm 2 (1 = right, 2 = left).
+constexpr YumiSide yumi_side(planning::Arm arm) noexcept {
+  return arm == planning::Arm::kFirst ? YumiSide::kRight : YumiSide::kLeft;
+}
+
+/// Options of the YuMi model.
+struct YumiModelOptions {
+  bool with_ft_sensor = true;  ///< the paper's robot has a wrist F/T sensor per arm
+  double ft_sensor_length = kYumiFtSensorLength;  ///< [m] along link 7's z
+  double tcp_offset = kYumiTcpOffsetZ;            ///< gripper base -> TCP along z [m]
+};
+
+/// Both arms of a YuMi as kinematic chains whose tip is the TCP (frame G).
+class YumiModel {
+ public:
+  /// The paper's cell: SmartGrippers with wrist F/T sensors, TCP between the finger pads.
+  YumiModel() : YumiModel(YumiModelOptions{}) {}
+
+  /// Builds the model; throws std::invalid_argument for a negative or non-finite length.
+  explicit YumiModel(const YumiModelOptions& options) : options_(options) {
+    if (!(options.ft_sensor_length >= 0.0) || !std::isfinite(options.ft_sensor_length)) {
+      throw_invalid_argument("YumiModelOptions", "ft_sensor_length", options.ft_sensor_length,
+                             "must be non-negative and finite");
+    }
+    if (!(options.tcp_offset >= 0.0) || !std::isfinite(options.tcp_offset)) {
+      throw_invalid_argument("YumiModelOptions", "tcp_offset", options.tcp_offset,
+                             "must be non-negative and finite");
+    }
+    const RigidTransform X_L7_G = link7_to_tcp(options);
+    right_ = ArmChain(make_joints(YumiSide::kRight), X_L7_G);
+    left_ = ArmChain(make_joints(YumiSide::kLeft), X_L7_G);
+  }
+
+  const YumiModelOptions& options() const noexcept { return options_; }
+  /// The chain of one physical arm (base yumi_body, tip = TCP).
+  const ArmChain& chain(YumiSide side) const noexcept {
+    return side == YumiSide::kRight ? right_ : left_;
+  }
+  /// The chain of the paper's arm 1 (right) or arm 2 (left).
+  const ArmChain& chain(planning::Arm arm) const noexcept { return chain(yumi_side(arm)); }
+
+  /// Pose of link 7 (the flange) in yumi_body, the frame of the facts' FK check values.
+  RigidTransform link7_pose(YumiSide side, const JointVector& q) const noexcept {
+    ArmChain::Frames X_B;
+    chain(side).forward_kinematics(q, X_B);
+    return X_B[kYumiJoints - 1];
+  }
+
+  /// Link 7 -> TCP: mount (7 mm, Rz(pi)), optional F/T sensor before it, TCP offset along z.
+  static RigidTransform link7_to_tcp(const YumiModelOptions& options) {
+    RigidTransform X = RigidTransform::Identity();
+    X.translate(Vector3(0, 0, options.with_ft_sensor ? options.ft_sensor_length : 0.0));
+    X.translate(Vector3(0, 0, kYumiGripperMountZ));
+    X.rotate(Eigen::AngleAxisd(kPi, Vector3::UnitZ()));
+    X.translate(Vector3(0, 0, options.tcp_offset));
+    return X;
+  }
+
+  /// Joint names in chain order as in the ABB-numbered description (yumi_joint_<abb>_<r|l>).
+  static std::array<std::string, kYumiJoints> joint_names(YumiSide side) {
+    std::array<std::string, kYumiJoints> names;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      names[i] = "yumi_joint_" + std::to_string(kYumiAbbAxis[i]) +
+                 (side == YumiSide::kRight ? "_r" : "_l");
+    }
+    return names;
+  }
+
+  /// Joint names in chain order as newer drivers spell them (yumi_rob<r|l>_joint_<chain #>).
+  static std::array<std::string, kYumiJoints> chain_order_joint_names(YumiSide side) {
+    std::array<std::string, kYumiJoints> names;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      names[i] = std::string(side == YumiSide::kRight ? "yumi_robr" : "yumi_robl") + "_joint_" +
+                 std::to_string(i + 1);
+    }
+    return names;
+  }
+
+ private:
+  static RigidTransform origin(double x, double y, double z, double roll, double pitch,
+                               double yaw) {
+    // Fixed-axis roll-pitch-yaw: R = Rz(yaw) Ry(pitch) Rx(roll).
+    RigidTransform X = RigidTransform::Identity();
+    X.translation() = Vector3(x, y, z);
+    X.linear() =
+        (Eigen::AngleAxisd(yaw, Vector3::UnitZ()) * Eigen::AngleAxisd(pitch, Vector3::UnitY()) *
+         Eigen::AngleAxisd(roll, Vector3::UnitX()))
+            .toRotationMatrix();
+    return X;
+  }
+
+  static std::array<RevoluteJoint, kYumiJoints> make_joints(YumiSide side) {
+    const double h = kPi / 2.0;
+    const double v_big = deg_to_rad(180.0);
+    const double v_small = deg_to_rad(400.0);
+    const auto names = joint_names(side);
+    std::array<RevoluteJoint, kYumiJoints> j;
+    j[0] = {names[0],
+            side == YumiSide::kRight ? origin(0.05355, -0.07250, 0.41492, -0.9795, -0.5682, -2.3155)
+                                     : origin(0.05355, 0.07250, 0.41492, 0.9781, -0.5716, 2.3180),
+            deg_to_rad(-168.5), deg_to_rad(168.5), v_big};
+    j[1] = {names[1], origin(0.03, 0, 0.1, h, 0, 0), deg_to_rad(-143.5), deg_to_rad(43.5), v_big};
+    j[2] = {names[2], origin(-0.03, 0.17283, 0, -h, 0, 0), deg_to_rad(-168.5), deg_to_rad(168.5),
+            v_big};
+    j[3] = {names[3], origin(-0.04188, 0, 0.07873, h, -h, 0), deg_to_rad(-123.5), deg_to_rad(80.0),
+            v_big};
+    j[4] = {names[4], origin(0.0405, 0.16461, 0, -h, 0, 0), deg_to_rad(-290.0), deg_to_rad(290.0),
+            v_small};
+    j[5] = {names[5], origin(-0.027, 0, 0.10039, h, 0, 0), deg_to_rad(-88.0), deg_to_rad(138.0),
+            v_small};
+    j[6] = {names[6], origin(0.027, 0.029, 0, -h, 0, 0), deg_to_rad(-229.0), deg_to_rad(229.0),
+            v_small};
+    return j;
+  }
+
+  YumiModelOptions options_;
+  ArmChain right_;
+  ArmChain left_;
+};
+
+}  // namespace wrench_balancing::motion

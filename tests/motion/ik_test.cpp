@@ -1,0 +1,154 @@
+// IK: success rate on random reachable poses, FK verification of every answer, determinism,
+// the preference for solutions near the seed, and clear statuses for unreachable poses.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include <wrench_balancing/motion/ik.hpp>
+
+namespace {
+
+using namespace wrench_balancing;
+using namespace wrench_balancing::motion;
+
+class IkPerArm : public ::testing::TestWithParam<YumiSide> {};
+
+// 1000 random joint vectors within the limits -> their TCP poses; solve each from q = 0.
+TEST_P(IkPerArm, SolvesAtLeast995PercentOfRandomReachablePoses) {
+  const YumiModel model;
+  const ArmChain& chain = model.chain(GetParam());
+  IkOptions o;
+  o.time_budget = 0.0;  // deterministic: count attempts, not wall time (Debug/ASan are slow)
+  const IkSolver ik(chain, o);
+  std::mt19937 rng(2024);
+  int solved = 0;
+  const int n = 1000;
+  for (int i = 0; i < n; ++i) {
+    const JointVector q_true = ik.random_configuration(rng);
+    const RigidTransform X = chain.tip_pose(q_true);
+    const IkResult r = ik.solve(X, JointVector::Zero());
+    if (r.status != Status::kOk) continue;
+    ++solved;
+    // Independent check of every answer: FK and the joint limits.
+    const Vector6 e = pose_error(X, chain.tip_pose(r.q));
+    ASSERT_LE(e.head<3>().norm(), 1e-5);
+    ASSERT_LE(e.tail<3>().norm(), 1e-5);
+    ASSERT_TRUE(chain.within_limits(r.q));
+    ASSERT_NEAR(r.position_error, e.head<3>().norm(), 1e-12);
+  }
+  EXPECT_GE(solved, 995) << "solved " << solved << " of " << n;
+}
+
+INSTANTIATE_TEST_SUITE_P(BothArms, IkPerArm, ::testing::Values(YumiSide::kRight, YumiSide::kLeft));
+
+TEST(IkSolver, IsDeterministicForEqualInputs) {
+  const YumiModel model;
+  IkOptions o;
+  o.time_budget = 0.0;
+  const IkSolver ik(model.chain(YumiSide::kLeft), o);
+  std::mt19937 rng(5);
+  for (int i = 0; i < 50; ++i) {
+    const RigidTransform X = model.chain(YumiSide::kLeft).tip_pose(ik.random_configuration(rng));
+    const IkResult a = ik.solve(X, JointVector::Zero());
+    const IkResult b = ik.solve(X, JointVector::Zero());
+    EXPECT_EQ(a.status, b.status);
+    EXPECT_EQ(a.q, b.q);
+    EXPECT_EQ(a.attempts, b.attempts);
+  }
+}
+
+TEST(IkSolver, WarmStartStaysNearTheSeed) {
+  // From a seed 0.05 rad away from a known solution, the answer is that solution's neighbour,
+  // not another branch or another point of the 7th DOF's self-motion.
+  const YumiModel model;
+  const ArmChain& chain = model.chain(YumiSide::kRight);
+  const IkSolver ik(chain);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-0.05, 0.05);
+  int near = 0;
+  const int n = 200;
+  for (int i = 0; i < n; ++i) {
+    // Keep away from the limits so that the true solution is an interior one.
+    JointVector q_true = 0.6 * ik.random_configuration(rng);
+    JointVector seed = q_true;
+    for (int j = 0; j < 7; ++j) seed[j] += u(rng);
+    const IkResult r = ik.solve(chain.tip_pose(q_true), seed);
+    ASSERT_EQ(r.status, Status::kOk);
+    EXPECT_EQ(r.attempts, 1);
+    if ((r.q - q_true).cwiseAbs().maxCoeff() < 0.1) ++near;
+  }
+  EXPECT_GE(near, n - 2);
+}
+
+TEST(IkSolver, PrefersThePreferredPostureInTheNullSpace) {
+  // Two solves of the same pose from the same seed, preferring postures on either side: the 7th
+  // DOF's self-motion moves the elbow toward the preferred one.
+  const YumiModel model;
+  const ArmChain& chain = model.chain(YumiSide::kRight);
+  IkOptions o;
+  o.posture_gain = 0.3;
+  const IkSolver ik(chain, o);
+  JointVector q0;
+  q0 << 0.2, -1.0, 0.3, 0.4, 0.2, 0.6, -0.3;
+  const RigidTransform X = chain.tip_pose(q0);
+  JointVector seed = q0;
+  seed[0] += 0.3;  // start off the pose so that the iteration (and its null-space term) runs
+  JointVector pref_a = q0;
+  JointVector pref_b = q0;
+  pref_a[2] += 0.6;
+  pref_b[2] -= 0.6;
+  const IkResult a = ik.solve(X, seed, pref_a);
+  const IkResult b = ik.solve(X, seed, pref_b);
+  ASSERT_EQ(a.status, Status::kOk);
+  ASSERT_EQ(b.status, Status::kOk);
+  EXPECT_GT(a.q[2], b.q[2]);
+}
+
+TEST(IkSolver, UnreachablePoseGivesNoSolution) {
+  const YumiModel model;
+  IkOptions o;
+  o.time_budget = 0.0;
+  o.max_attempts = 20;
+  const IkSolver ik(model.chain(YumiSide::kRight), o);
+  RigidTransform X = RigidTransform::Identity();
+  X.translation() = Vector3(2.0, 0.0, 0.5);  // 2 m away: beyond the arm's reach
+  const IkResult r = ik.solve(X, JointVector::Zero());
+  EXPECT_EQ(r.status, Status::kNoSolution);
+  EXPECT_EQ(r.attempts, 20);
+  EXPECT_GT(r.position_error, 1.0);
+}
+
+TEST(IkSolver, TimeBudgetGivesTimeout) {
+  const YumiModel model;
+  IkOptions o;
+  o.time_budget = 1e-4;
+  o.max_attempts = 1000000;
+  const IkSolver ik(model.chain(YumiSide::kRight), o);
+  RigidTransform X = RigidTransform::Identity();
+  X.translation() = Vector3(2.0, 0.0, 0.5);
+  EXPECT_EQ(ik.solve(X, JointVector::Zero()).status, Status::kTimeout);
+}
+
+TEST(IkSolver, NonFiniteInputIsInvalid) {
+  const YumiModel model;
+  const IkSolver ik(model.chain(YumiSide::kRight));
+  JointVector seed = JointVector::Zero();
+  seed[3] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(ik.solve(RigidTransform::Identity(), seed).status, Status::kInvalidInput);
+}
+
+TEST(IkOptions, RejectsBadValuesNamingTheField) {
+  IkOptions o;
+  o.tolerance = -1.0;
+  try {
+    o.validate();
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "IkOptions: tolerance = -1: must be positive and finite");
+  }
+  o = IkOptions{};
+  o.max_attempts = 0;
+  EXPECT_THROW(o.validate(), std::invalid_argument);
+}
+
+}  // namespace
