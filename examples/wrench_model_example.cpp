@@ -13,9 +13,9 @@ int main() {
   namespace model = wrench_balancing::model;
 
   // Tray frame T: origin at the tray centre, z up along the surface normal.
-  const Vector3 p1(-0.15, 0.0, 0.0);        // left grasp [m]
-  const Vector3 p2(0.15, 0.0, 0.0);         // right grasp [m]
-  const Vector3 p_com(0.05, 0.04, 0.0);     // load COM on the surface [m]
+  const Vector3 p1(-0.15, 0.0, 0.0);     // left grasp [m]
+  const Vector3 p2(0.15, 0.0, 0.0);      // right grasp [m]
+  const Vector3 p_com(0.05, 0.04, 0.0);  // load COM on the surface [m]
   const Vector3 f_com(0.0, 0.0, -0.2 * wrench_balancing::kStandardGravity);  // its weight [N]
 
   const model::WrenchModelResult before = model::evaluate(p1, p2, p_com, f_com);

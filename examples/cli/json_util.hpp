@@ -60,9 +60,8 @@ inline void write_json(std::ostream& os, const Json& j, int indent) {
   } else {
     // Scalars and arrays of scalars (3-vectors, rows) stay on one line.
     std::string flat = j.dump();
-    const bool numbers = j.is_array() && std::all_of(j.begin(), j.end(), [](const Json& e) {
-                           return e.is_number();
-                         });
+    const bool numbers = j.is_array() && std::all_of(j.begin(), j.end(),
+                                                     [](const Json& e) { return e.is_number(); });
     if (numbers) {
       std::string spaced;
       for (char c : flat) {

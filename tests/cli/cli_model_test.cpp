@@ -69,15 +69,15 @@ TEST(CliModel, AgreesWithTheEquationsOnRandomInputs) {
 }
 
 TEST(CliModel, ReportsBalancedConfiguration) {
-  const auto run = run_cli(model_args(Vector3(-0.1, 0, 0), Vector3(0.1, 0, 0), Vector3::Zero(),
-                                      Vector3(0, 0, -2)));
+  const auto run = run_cli(
+      model_args(Vector3(-0.1, 0, 0), Vector3(0.1, 0, 0), Vector3::Zero(), Vector3(0, 0, -2)));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_TRUE(nlohmann::json::parse(run.out)["balanced"].get<bool>());
 }
 
 TEST(CliModel, CoincidentGraspsExitWithCodeTwoAndExplain) {
-  const auto run = run_cli(model_args(Vector3(0.1, 0, 0), Vector3(0.1, 0, 0), Vector3::Zero(),
-                                      Vector3(0, 0, -2)));
+  const auto run = run_cli(
+      model_args(Vector3(0.1, 0, 0), Vector3(0.1, 0, 0), Vector3::Zero(), Vector3(0, 0, -2)));
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_TRUE(run.out.empty());
   EXPECT_NE(run.err.find("--p1 and --p2"), std::string::npos) << run.err;
@@ -85,8 +85,8 @@ TEST(CliModel, CoincidentGraspsExitWithCodeTwoAndExplain) {
 }
 
 TEST(CliModel, NanInputExitsWithCodeTwoNamingTheOption) {
-  auto args = model_args(Vector3(-0.1, 0, 0), Vector3(0.1, 0, 0), Vector3::Zero(),
-                         Vector3(0, 0, -2));
+  auto args =
+      model_args(Vector3(-0.1, 0, 0), Vector3(0.1, 0, 0), Vector3::Zero(), Vector3(0, 0, -2));
   args[10] = "nan";  // --com X
   const auto run = run_cli(args);
   EXPECT_EQ(run.exit_code, 2);
@@ -97,8 +97,8 @@ TEST(CliModel, MissingOrMalformedOptionExitsWithCodeTwo) {
   const auto missing = run_cli({"model", "--p1", "0", "0", "0"});
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("--p2"), std::string::npos) << missing.err;
-  const auto malformed = run_cli({"model", "--p1", "0", "zero", "0", "--p2", "1", "0", "0",
-                                  "--com", "0", "0", "0", "--f-com", "0", "0", "-1"});
+  const auto malformed = run_cli({"model", "--p1", "0", "zero", "0", "--p2", "1", "0", "0", "--com",
+                                  "0", "0", "0", "--f-com", "0", "0", "-1"});
   EXPECT_EQ(malformed.exit_code, 2);
   EXPECT_NE(malformed.err.find("--p1"), std::string::npos) << malformed.err;
   const auto unknown = run_cli({"frobnicate"});

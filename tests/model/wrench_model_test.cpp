@@ -36,7 +36,7 @@ TEST(WrenchModel, ForcesSumToLoadAndProjectionsSumToOne) {
     ASSERT_EQ(r.status, Status::kOk);
     const WrenchModelQuantities& q = r.quantities;
     EXPECT_TRUE((q.f1 + q.f2).isApprox(in.f_com, 1e-12));  // f_com = f1 + f2
-    EXPECT_NEAR(q.r1_prime + q.r2_prime, 1.0, 1e-12);     // r'_1 + r'_2 = 1
+    EXPECT_NEAR(q.r1_prime + q.r2_prime, 1.0, 1e-12);      // r'_1 + r'_2 = 1
   }
 }
 
@@ -57,7 +57,7 @@ TEST(WrenchModel, BalanceErrorsByEquation7EqualEquation9) {
     const Instance in = random_instance(rng);
     const WrenchModelQuantities q = evaluate(in.p1, in.p2, in.p_com, in.f_com).quantities;
     const double scale = 1.0 + in.f_com.norm();
-    EXPECT_LT(((q.f2 - q.f1) - q.f_e).norm(), 1e-12 * scale);                     // (7) vs (9)
+    EXPECT_LT(((q.f2 - q.f1) - q.f_e).norm(), 1e-12 * scale);                    // (7) vs (9)
     EXPECT_LT((0.5 * (q.tau1_eq4 + q.tau2_eq4) - q.r_a.cross(in.f_com)).norm(),  // (7) vs (9)
               1e-12 * scale);
   }
@@ -104,8 +104,8 @@ TEST(WrenchModel, ComOffTheGraspLineGivesTorqueAboutTheLine) {
 
 TEST(WrenchModel, CoincidentGraspsAreDegenerate) {
   const Vector3 p(0.1, 0.1, 0);
-  const WrenchModelResult r = evaluate(p, p + Vector3(1e-8, 0, 0), Vector3::Zero(),
-                                       Vector3(0, 0, -1));
+  const WrenchModelResult r =
+      evaluate(p, p + Vector3(1e-8, 0, 0), Vector3::Zero(), Vector3(0, 0, -1));
   EXPECT_EQ(r.status, Status::kDegenerate);
   EXPECT_EQ(evaluate(p, p, Vector3::Zero(), Vector3(0, 0, -1)).status, Status::kDegenerate);
   EXPECT_FALSE(is_balanced(p, p, p, Vector3(0, 0, -1)));

@@ -14,8 +14,8 @@ namespace wrench_balancing::detail {
 
 [[noreturn]] inline void assertion_failed(const char* expr, const char* msg, const char* file,
                                           int line) noexcept {
-  std::fprintf(stderr, "wrench_balancing: internal assertion failed: %s (%s) at %s:%d\n", expr,
-               msg, file, line);
+  std::fprintf(stderr, "wrench_balancing: internal assertion failed: %s (%s) at %s:%d\n", expr, msg,
+               file, line);
   std::abort();
 }
 
@@ -26,8 +26,7 @@ namespace wrench_balancing::detail {
 #else
 /// Checks an internal invariant in debug builds; aborts with the expression and location.
 #define WB_ASSERT(cond, msg) \
-  ((cond) ? (void)0          \
-          : ::wrench_balancing::detail::assertion_failed(#cond, msg, __FILE__, __LINE__))
+  ((cond) ? (void)0 : ::wrench_balancing::detail::assertion_failed(#cond, msg, __FILE__, __LINE__))
 #endif
 
 namespace wrench_balancing {

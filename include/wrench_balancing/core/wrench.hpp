@@ -15,9 +15,7 @@ class Wrench {
   Wrench(const Vector3& force, const Vector3& torque) noexcept : force_(force), torque_(torque) {}
 
   /// From the 6-vector [fx fy fz tx ty tz].
-  static Wrench from_vector(const Vector6& v) noexcept {
-    return Wrench(v.head<3>(), v.tail<3>());
-  }
+  static Wrench from_vector(const Vector6& v) noexcept { return Wrench(v.head<3>(), v.tail<3>()); }
   static Wrench zero() noexcept { return Wrench(); }
 
   const Vector3& force() const noexcept { return force_; }

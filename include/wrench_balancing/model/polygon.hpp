@@ -73,8 +73,7 @@ class Polygon2 {
       }
     }
     if (!is_simple()) {
-      throw_invalid_argument(what, "boundary", "self-intersecting",
-                             "polygon edges must not cross");
+      throw_invalid_argument(what, "boundary", "self-intersecting", "polygon edges must not cross");
     }
     if (signed_area() < 0.0) std::reverse(vertices_.begin(), vertices_.end());
     if (!(area() >= min_area)) {
@@ -95,8 +94,8 @@ class Polygon2 {
   }
 
   /// Rectangle of size (length, width) centred at `centre`, rotated by `yaw` [rad].
-  static Polygon2 oriented_rectangle(const Vector2& centre, double length, double width,
-                                     double yaw, const std::string& what = "rectangle") {
+  static Polygon2 oriented_rectangle(const Vector2& centre, double length, double width, double yaw,
+                                     const std::string& what = "rectangle") {
     if (!(length > 0.0) || !(width > 0.0)) {
       throw_invalid_argument(what, "size", std::to_string(length) + " x " + std::to_string(width),
                              "length and width must be positive");

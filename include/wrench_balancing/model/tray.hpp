@@ -20,9 +20,9 @@ enum class TrayFace { kTop, kBottom };
 /// Something rigidly part of the tray that a finger may not lie on: a foot, a handle, a rim.
 struct TrayFeature {
   std::string name;
-  Polygon2 footprint;          ///< in the tray plane (x, y of T) [m]
+  Polygon2 footprint;  ///< in the tray plane (x, y of T) [m]
   TrayFace face = TrayFace::kBottom;
-  double height = 0.0;         ///< how far it protrudes from its face [m]
+  double height = 0.0;  ///< how far it protrudes from its face [m]
 };
 
 /// A rigid tray of uniform thickness.
@@ -72,10 +72,10 @@ struct TrayModel {
 /// An object placed on the tray's top face.
 struct PlacedObject {
   std::string name;
-  Polygon2 footprint;            ///< in the tray plane [m]
-  double height = 0.0;           ///< [m]
-  double mass = 0.0;             ///< [kg]
-  Vector2 com = Vector2::Zero(); ///< COM projected on the tray plane [m] (usually the centroid)
+  Polygon2 footprint;             ///< in the tray plane [m]
+  double height = 0.0;            ///< [m]
+  double mass = 0.0;              ///< [kg]
+  Vector2 com = Vector2::Zero();  ///< COM projected on the tray plane [m] (usually the centroid)
 
   /// A box-shaped object of the given size centred at `centre` (its COM), rotated by `yaw`.
   static PlacedObject box(std::string name, const Vector2& centre, double length, double width,
@@ -94,9 +94,9 @@ struct PlacedObject {
 /// projected on the top surface (z = 0 in T); `f_com` the combined weight in T for a tray whose
 /// normal makes the given gravity direction (default: level tray, gravity along -n).
 struct TrayLoad {
-  double mass = 0.0;               ///< [kg]
-  Vector3 p_com = Vector3::Zero(); ///< [m]
-  Vector3 f_com = Vector3::Zero(); ///< [N]
+  double mass = 0.0;                ///< [kg]
+  Vector3 p_com = Vector3::Zero();  ///< [m]
+  Vector3 f_com = Vector3::Zero();  ///< [N]
 };
 
 inline TrayLoad combined_load(const TrayModel& tray, const std::vector<PlacedObject>& objects,

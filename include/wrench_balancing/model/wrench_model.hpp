@@ -66,19 +66,19 @@ inline WrenchModelResult evaluate(const Vector3& p1, const Vector3& p2, const Ve
     result.status = Status::kDegenerate;
     return result;
   }
-  q.r1 = p_com - p1;                            // eq. (1)
-  q.r2 = p2 - p_com;                            // eq. (1)
-  q.r1_prime = q.r1.dot(q.p_r) / p_r_squared;   // eq. (3)
-  q.r2_prime = q.r2.dot(q.p_r) / p_r_squared;   // eq. (3)
-  q.f1 = (1.0 - q.r1_prime) * f_com;            // eq. (2)
-  q.f2 = (1.0 - q.r2_prime) * f_com;            // eq. (2)
+  q.r1 = p_com - p1;                                    // eq. (1)
+  q.r2 = p2 - p_com;                                    // eq. (1)
+  q.r1_prime = q.r1.dot(q.p_r) / p_r_squared;           // eq. (3)
+  q.r2_prime = q.r2.dot(q.p_r) / p_r_squared;           // eq. (3)
+  q.f1 = (1.0 - q.r1_prime) * f_com;                    // eq. (2)
+  q.f2 = (1.0 - q.r2_prime) * f_com;                    // eq. (2)
   q.tau1_eq4 = q.r1.cross(f_com) - q.p_r.cross(q.f2);   // eq. (4)
   q.tau2_eq4 = -q.r2.cross(f_com) + q.p_r.cross(q.f1);  // eq. (4)
   q.r_a = p_com - (q.r1_prime * p2 + q.r2_prime * p1);  // eq. (5)
-  q.tau1 = q.r_a.cross(f_com);                           // eq. (6)
-  q.tau2 = q.tau1;                                       // eq. (6)
-  q.f_e = (q.r1_prime - q.r2_prime) * f_com;             // eq. (9)
-  q.tau_e = 0.5 * (q.tau1 + q.tau2);                     // eq. (7)
+  q.tau1 = q.r_a.cross(f_com);                          // eq. (6)
+  q.tau2 = q.tau1;                                      // eq. (6)
+  q.f_e = (q.r1_prime - q.r2_prime) * f_com;            // eq. (9)
+  q.tau_e = 0.5 * (q.tau1 + q.tau2);                    // eq. (7)
   result.status = Status::kOk;
   return result;
 }

@@ -29,9 +29,12 @@ enum class LifecycleState : std::uint8_t { kUnconfigured = 0, kInactive, kActive
 
 constexpr std::string_view to_string(ReturnType r) noexcept {
   switch (r) {
-    case ReturnType::kOk: return "ok";
-    case ReturnType::kError: return "error";
-    case ReturnType::kDeactivate: return "deactivate";
+    case ReturnType::kOk:
+      return "ok";
+    case ReturnType::kError:
+      return "error";
+    case ReturnType::kDeactivate:
+      return "deactivate";
   }
   return "unknown";
 }
@@ -105,12 +108,18 @@ enum class GripperMode : std::uint8_t {
 
 constexpr std::string_view to_string(GripperMode m) noexcept {
   switch (m) {
-    case GripperMode::kUnknown: return "unknown";
-    case GripperMode::kHolding: return "holding";
-    case GripperMode::kSliding: return "sliding";
-    case GripperMode::kOpen: return "open";
-    case GripperMode::kMoving: return "moving";
-    case GripperMode::kFault: return "fault";
+    case GripperMode::kUnknown:
+      return "unknown";
+    case GripperMode::kHolding:
+      return "holding";
+    case GripperMode::kSliding:
+      return "sliding";
+    case GripperMode::kOpen:
+      return "open";
+    case GripperMode::kMoving:
+      return "moving";
+    case GripperMode::kFault:
+      return "fault";
   }
   return "unknown";
 }

@@ -7,8 +7,8 @@
 
 int main() {
   using wrench_balancing::Vector3;
-  const auto result = wrench_balancing::model::evaluate(
-      Vector3(-0.1, 0, 0), Vector3(0.1, 0, 0), Vector3(0.05, 0, 0), Vector3(0, 0, -10));
+  const auto result = wrench_balancing::model::evaluate(Vector3(-0.1, 0, 0), Vector3(0.1, 0, 0),
+                                                        Vector3(0.05, 0, 0), Vector3(0, 0, -10));
   if (result.status != wrench_balancing::Status::kOk) return 1;
   // COM a quarter of the way from p2: arm 1 carries 2.5 N, arm 2 carries 7.5 N.
   const bool ok = std::abs(result.quantities.f1.z() + 2.5) < 1e-12 &&

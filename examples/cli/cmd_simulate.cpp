@@ -1,0 +1,219 @@
+// `wrench_balancing simulate`: the main job. Runs the paper's tray with objects on it through the
+// whole loop on the mock backend (estimate -> optimise -> plan -> check -> execute one arm at a
+// time -> verify, and re-balance by itself when an object is added), prints a before/after table
+// and writes a trace and pictures.
+
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include <wrench_balancing/pipeline/episode.hpp>
+#include <wrench_balancing/scenario/scenario.hpp>
+
+#include "command_registry.hpp"
+#include "json_util.hpp"
+#include "plots.hpp"
+
+namespace wrench_balancing::cli {
+namespace {
+
+// The default scenario: the paper's 300 x 200 mm, 186 g tray held at the middle of its short
+// edges, a mug and a box on it; 12 s in, an apple is added and the system re-balances by itself.
+constexpr const char* kDefaultScenario = R"(version: 1
+name: demo
+description: the paper's tray with a mug and a box; an apple is added at t = 12 s
+tray: {size: [0.30, 0.20], thickness: 0.002, mass: 0.186}
+objects:
+  - {name: mug, mass: 0.150, height: 0.09, box: {centre: [0.06, 0.07], size: [0.08, 0.08]}}
+  - {name: box, mass: 0.060, height: 0.04, box: {centre: [-0.03, -0.06], size: [0.06, 0.04]}}
+balancing:
+  alpha: 10
+  beta: 100
+  gamma: 1000
+  d_min: 0.15
+  regions: {preset: sides, exclude_edges: [0]}   # the YuMi cannot reach the far (-y) long edge
+grasps:
+  initial:
+    - {p: [-0.13, 0.0], theta_deg: 0}
+    - {p: [0.13, 0.0], theta_deg: 180}
+estimation: {observation_noise: 0.0001, process_noise: 0.00000001}
+simulation:
+  seed: 1
+  duration_s: 26
+  force_noise: 0.02
+  torque_noise: 0.002
+  events:
+    - {t: 12.0, add: {name: apple, mass: 0.060, height: 0.07, box: {centre: [-0.07, 0.06], size: [0.07, 0.07]}}}
+)";
+
+struct SimulateArguments {
+  std::string scenario_path;
+  std::uint32_t seed = 0;
+  bool seed_set = false;
+  double duration = 0.0;
+  std::string out_dir = "simulate_output";
+  bool json = false;
+  bool print_scenario = false;
+  bool no_files = false;
+};
+
+std::string fmt(double v, int precision = 3) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(precision) << v;
+  return s.str();
+}
+
+void write_trace_csv(const std::string& path, const pipeline::EpisodeResult& ep) {
+  std::ofstream f(path);
+  if (!f) throw UsageError("cannot write '" + path + "'");
+  f << "t_s,state,moving_arm,force_error_n,torque_error_nm,true_force_error_n,"
+       "true_torque_error_nm,arm1_force_n,arm2_force_n,arm1_torque_nm,arm2_torque_nm,"
+       "p1_x_m,p1_y_m,p2_x_m,p2_y_m,com_est_x_m,com_est_y_m,com_true_x_m,com_true_y_m\n";
+  f << std::setprecision(9);
+  for (const auto& r : ep.trace) {
+    f << r.t << "," << to_string(r.state) << "," << r.moving_arm + 1 << "," << r.force_error << ","
+      << r.torque_error << "," << r.true_force_error << "," << r.true_torque_error << ","
+      << r.arm_force[0] << "," << r.arm_force[1] << "," << r.arm_torque[0] << "," << r.arm_torque[1]
+      << "," << r.grasps[0].p_T.x() << "," << r.grasps[0].p_T.y() << "," << r.grasps[1].p_T.x()
+      << "," << r.grasps[1].p_T.y() << "," << r.p_com_estimate.x() << "," << r.p_com_estimate.y()
+      << "," << r.p_com_true.x() << "," << r.p_com_true.y() << "\n";
+  }
+}
+
+void run_simulate(const SimulateArguments& args) {
+  if (args.print_scenario) {
+    std::cout << kDefaultScenario;
+    return;
+  }
+  scenario::Scenario s = args.scenario_path.empty()
+                             ? scenario::load_scenario_string(kDefaultScenario, "<default demo>")
+                             : scenario::load_scenario_file(args.scenario_path);
+  if (args.seed_set) s.simulation.seed = args.seed;
+  pipeline::EpisodeOptions options;
+  options.duration = args.duration;
+  const pipeline::EpisodeResult ep = pipeline::run_episode(s, options);
+
+  const double limit = (s.robot.payload - s.gripper.mass) * kStandardGravity;
+  std::vector<std::string> files;
+  if (!args.no_files) {
+    std::filesystem::create_directories(args.out_dir);
+    const std::string base = args.out_dir + "/";
+    write_trace_csv(base + "trace.csv", ep);
+    top_view(s.tray, ep, "Top view: " + (s.name.empty() ? std::string("scenario") : s.name))
+        .save(base + "top_view.svg");
+    error_plot(ep, "Force and torque errors over time (cf. the paper's Fig. 4a)")
+        .save(base + "errors.svg");
+    files = {base + "trace.csv", base + "top_view.svg", base + "errors.svg"};
+  }
+
+  const pipeline::RequestRecord* first = ep.requests.empty() ? nullptr : &ep.requests.front();
+  const pipeline::RequestRecord* last = ep.requests.empty() ? nullptr : &ep.requests.back();
+  double plan_ms = 0.0, exec_s = 0.0;
+  for (const auto& r : ep.requests) {
+    plan_ms = std::max(plan_ms, r.report.plan_time_ms);
+    exec_s += r.report.execution_time;
+  }
+  if (args.json) {
+    Json out;
+    out["scenario"] = s.name;
+    out["seed"] = s.simulation.seed;
+    out["outcome"] = ep.outcome;
+    out["initial_force_error_n"] = first ? first->report.initial_force_error : 0.0;
+    out["final_force_error_n"] = last ? last->report.final_force_error : 0.0;
+    out["initial_torque_error_nm"] = first ? first->report.initial_torque_error : 0.0;
+    out["final_torque_error_nm"] = last ? last->report.final_torque_error : 0.0;
+    out["max_arm_load_n"] = ep.max_arm_force;
+    out["arm_load_limit_n"] = limit;
+    out["max_arm_torque_nm"] = ep.max_arm_torque;
+    out["plan_time_ms"] = plan_ms;
+    out["execution_time_s"] = exec_s;
+    out["simulated_time_s"] = ep.simulated_time;
+    out["wall_time_ms"] = ep.wall_time_ms;
+    out["dropped"] = ep.dropped;
+    Json requests = Json::array();
+    for (const auto& r : ep.requests) {
+      Json j;
+      j["outcome"] = to_string(r.report.outcome);
+      j["reason"] = std::string(r.report.reason);
+      j["request_time_s"] = r.report.request_time;
+      j["initial_force_error_n"] = r.report.initial_force_error;
+      j["final_force_error_n"] = r.report.final_force_error;
+      j["initial_torque_error_nm"] = r.report.initial_torque_error;
+      j["final_torque_error_nm"] = r.report.final_torque_error;
+      j["plan_time_ms"] = r.report.plan_time_ms;
+      j["execution_time_s"] = r.report.execution_time;
+      j["p_com"] = to_json_array(r.report.p_com);
+      j["order"] = {r.order[0] + 1, r.order[1] + 1};
+      if (!r.plan_message.empty()) j["plan_message"] = r.plan_message;
+      requests.push_back(j);
+    }
+    out["requests"] = requests;
+    out["files"] = files;
+    print_json(std::cout, out);
+    return;
+  }
+  std::cout << "wrench_balancing simulate: " << (s.name.empty() ? "scenario" : s.name) << " ("
+            << s.source << "), seed " << s.simulation.seed << ", " << fmt(ep.simulated_time, 1)
+            << " s simulated in " << fmt(ep.wall_time_ms, 0) << " ms\n\n";
+  if (ep.requests.empty()) std::cout << "no balancing request finished.\n";
+  int n = 0;
+  for (const auto& r : ep.requests) {
+    const auto& rep = r.report;
+    std::cout << "request " << ++n << " at t = " << fmt(rep.request_time, 2)
+              << " s: " << to_string(rep.outcome) << " (" << rep.reason << ")\n";
+    if (!r.plan_message.empty()) std::cout << "  planner: " << r.plan_message << "\n";
+    std::cout << "  COM estimate (" << fmt(rep.p_com.x() * 1000, 1) << ", "
+              << fmt(rep.p_com.y() * 1000, 1) << ") mm; arm order " << r.order[0] + 1 << " then "
+              << r.order[1] + 1 << "\n";
+    // "after" exists only when the move was executed and verified.
+    const bool moved = rep.outcome == pipeline::BalanceOutcome::kBalanced;
+    auto after = [&](double v, int precision) { return moved ? fmt(v, precision) : "-"; };
+    std::cout << "                          before      after   (measured)\n";
+    std::cout << "  |f_e|   [N]         " << std::setw(10) << fmt(rep.initial_force_error) << " "
+              << std::setw(10) << after(rep.final_force_error, 3) << "\n";
+    std::cout << "  |tau_e| [N m]       " << std::setw(10) << fmt(rep.initial_torque_error, 4)
+              << " " << std::setw(10) << after(rep.final_torque_error, 4) << "\n";
+    for (int i = 0; i < 2; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      std::cout << "  arm " << i + 1 << " load [N]      " << std::setw(10)
+                << fmt(rep.initial_arm_force[k]) << " " << std::setw(10)
+                << after(rep.final_arm_force[k], 3) << "   (limit " << fmt(limit, 2) << ")\n";
+    }
+    std::cout << "  planning " << fmt(rep.plan_time_ms, 2) << " ms, execution "
+              << fmt(rep.execution_time, 2) << " s\n\n";
+  }
+  std::cout << "outcome: " << ep.outcome << "; peak arm load " << fmt(ep.max_arm_force, 2)
+            << " N of " << fmt(limit, 2) << " N";
+  if (ep.dropped) std::cout << " -- the tray was dropped: " << ep.final_truth.failure;
+  std::cout << "\n";
+  for (const auto& f : files) std::cout << "wrote " << f << "\n";
+}
+
+void setup_simulate(CLI::App& app) {
+  auto args = std::make_shared<SimulateArguments>();
+  app.add_option("--scenario", args->scenario_path,
+                 "scenario file (YAML, docs/scenario.md); default: a built-in demo")
+      ->check(CLI::ExistingFile);
+  app.add_option("--seed", args->seed, "override simulation.seed")
+      ->each([args](const std::string&) { args->seed_set = true; });
+  app.add_option("--duration", args->duration, "simulated time [s] (default: the scenario's)");
+  app.add_option("--out", args->out_dir, "folder for trace.csv, top_view.svg, errors.svg")
+      ->capture_default_str();
+  app.add_flag("--json", args->json, "print the summary as JSON");
+  app.add_flag("--no-files", args->no_files, "write no trace or pictures");
+  app.add_flag("--print-scenario", args->print_scenario, "print the built-in demo scenario");
+  app.callback([args] { run_simulate(*args); });
+}
+
+const bool kRegistered = register_command(
+    {"simulate",
+     "Run the whole system on the mock backend: estimate, optimise, plan, execute one arm at a "
+     "time, verify (the main job)",
+     setup_simulate});
+
+}  // namespace
+}  // namespace wrench_balancing::cli

@@ -1,0 +1,67 @@
+#pragma once
+/// @file
+/// The planning half of the Balancer, behind an interface so a user can plug in their own
+/// planner (or a fake one in tests): from the COM estimate, the grasps and the arms' joints to
+/// a checked, executable plan. StandardPlanner (standard_planner.hpp) is the paper's pipeline:
+/// optimise (eq. 10) -> DMG + Algorithm 1 -> IK and trajectories -> execution plan.
+
+#include <array>
+#include <memory>
+#include <string>
+
+#include <wrench_balancing/core/status.hpp>
+#include <wrench_balancing/core/types.hpp>
+#include <wrench_balancing/motion/execution_plan.hpp>
+#include <wrench_balancing/motion/sliding_motion.hpp>
+#include <wrench_balancing/planning/contact_path.hpp>
+#include <wrench_balancing/robot/interfaces.hpp>
+
+namespace wrench_balancing::pipeline {
+
+/// What the planner is told: everything in the tray frame T except the joints and X_BT.
+struct PlanRequest {
+  Vector3 p_com = Vector3::Zero();                    ///< COM estimate on the top surface [m]
+  Matrix2 com_covariance = Matrix2::Identity();       ///< its in-plane covariance [m^2]
+  Vector3 f_com = Vector3::Zero();                    ///< measured load f1 + f2 [N]
+  std::array<planning::ContactWaypoint, 2> grasps{};  ///< where the grippers are now
+  std::array<robot::JointVector, 2> q{};              ///< the arms' joints now [rad]
+  RigidTransform X_BT = RigidTransform::Identity();   ///< tray pose (vision)
+};
+
+/// Predicted balance errors and loads of one configuration (wrench model, eq. 1-9).
+struct PredictedBalance {
+  double force_error = 0.0;            ///< |f_e| [N]
+  double torque_error = 0.0;           ///< |tau_e| [N m]
+  std::array<double, 2> arm_force{};   ///< |f_i| [N]
+  std::array<double, 2> arm_torque{};  ///< |tau_i| [N m]
+};
+
+/// A plan. Not copyable or movable: the execution plan points into `motions`.
+struct BalancePlan {
+  BalancePlan() = default;
+  BalancePlan(const BalancePlan&) = delete;
+  BalancePlan& operator=(const BalancePlan&) = delete;
+
+  Status status = Status::kInvalidInput;
+  std::string message;                                 ///< what failed, for people ("" when ok)
+  std::array<planning::ContactWaypoint, 2> targets{};  ///< final grasp of arm 1 and arm 2
+  std::array<planning::ContactPath, 2> paths{};        ///< DMG contact paths per arm
+  std::array<int, 2> order{0, 1};                      ///< arm indices in execution order
+  std::array<motion::ArmMotionResult, 2> motions{};    ///< per arm (index = arm)
+  motion::ExecutionPlan execution;
+  PredictedBalance before;
+  PredictedBalance after;
+  /// Largest predicted load on each arm at any configuration of the sequence [N], [N m].
+  std::array<double, 2> peak_force{};
+  std::array<double, 2> peak_torque{};
+  double optimize_ms = 0.0, dmg_ms = 0.0, motion_ms = 0.0, total_ms = 0.0;
+};
+
+class BalancePlanner {
+ public:
+  virtual ~BalancePlanner() = default;
+  /// Plans a balancing move; failures are a status and a message in the plan, never thrown.
+  virtual std::unique_ptr<BalancePlan> plan(const PlanRequest& request) = 0;
+};
+
+}  // namespace wrench_balancing::pipeline

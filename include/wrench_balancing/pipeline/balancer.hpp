@@ -1,0 +1,253 @@
+#pragma once
+/// @file
+/// The Balancer: the paper's system (Fig. 1) as a state machine on one control loop.
+///
+///   idle -> estimating -> planning -> checking -> executing (arm by arm) -> verifying -> idle
+///                                        \-> idle (plan rejected: nothing moves)
+///   any state -> aborted (a safety rule broke: every arm holds where it is)
+///
+/// Every tick it reads both arms, grippers, wrist sensors and the tray pose; turns each raw
+/// wrench into the tray's wrench at the grasp point (estimation/ft_preprocessing.hpp, with the
+/// sensor pose from forward kinematics and the tray pose from vision); runs the safety monitor;
+/// feeds the COM estimator while no arm moves; and advances the state machine. While idle it
+/// keeps estimating, and when the estimator detects that the COM moved (an object was added or
+/// removed) it re-balances by itself if `auto_rebalance` is set (the paper needed a person).
+
+#include <array>
+#include <chrono>
+#include <memory>
+#include <string_view>
+
+#include <wrench_balancing/estimation/com_estimator.hpp>
+#include <wrench_balancing/estimation/ft_preprocessing.hpp>
+#include <wrench_balancing/model/tray.hpp>
+#include <wrench_balancing/motion/yumi_model.hpp>
+#include <wrench_balancing/pipeline/balance_planner.hpp>
+#include <wrench_balancing/pipeline/event_log.hpp>
+#include <wrench_balancing/pipeline/safety_monitor.hpp>
+#include <wrench_balancing/robot/interfaces.hpp>
+
+namespace wrench_balancing::pipeline {
+
+enum class BalancerState : std::uint8_t {
+  kIdle = 0,
+  kEstimating,
+  kPlanning,
+  kChecking,
+  kExecuting,
+  kVerifying,
+  kAborted,
+};
+
+constexpr std::string_view to_string(BalancerState s) noexcept {
+  switch (s) {
+    case BalancerState::kIdle:
+      return "idle";
+    case BalancerState::kEstimating:
+      return "estimating";
+    case BalancerState::kPlanning:
+      return "planning";
+    case BalancerState::kChecking:
+      return "checking";
+    case BalancerState::kExecuting:
+      return "executing";
+    case BalancerState::kVerifying:
+      return "verifying";
+    case BalancerState::kAborted:
+      return "aborted";
+  }
+  return "unknown";
+}
+
+/// How a balancing request ended.
+enum class BalanceOutcome : std::uint8_t {
+  kNone = 0,         ///< nothing finished yet
+  kBalanced,         ///< executed and verified
+  kAlreadyBalanced,  ///< the plan would not improve the balance: nothing moved
+  kPlanRejected,     ///< planning or a check failed: nothing moved (the paper: "we do not execute")
+  kEstimationFailed,  ///< the COM estimate did not converge in time: nothing moved
+  kAborted,           ///< a safety rule broke; the arms hold
+};
+
+constexpr std::string_view to_string(BalanceOutcome o) noexcept {
+  switch (o) {
+    case BalanceOutcome::kNone:
+      return "none";
+    case BalanceOutcome::kBalanced:
+      return "balanced";
+    case BalanceOutcome::kAlreadyBalanced:
+      return "already_balanced";
+    case BalanceOutcome::kPlanRejected:
+      return "plan_rejected";
+    case BalanceOutcome::kEstimationFailed:
+      return "estimation_failed";
+    case BalanceOutcome::kAborted:
+      return "aborted";
+  }
+  return "unknown";
+}
+
+struct BalancerOptions {
+  estimation::ComEstimatorOptions estimator;
+  estimation::FtPreprocessingOptions preprocessing;
+  /// Tool (gripper) parameters and bias below each wrist sensor (from tool calibration).
+  std::array<estimation::ToolParameters, 2> tools{};
+  SafetyLimits safety;
+  motion::YumiModelOptions yumi;
+  double tray_thickness = 0.002;      ///< [m]
+  double control_period = 0.004;      ///< [s] (EGM: 250 Hz)
+  double min_estimation_time = 1.0;   ///< estimate at least this long before planning [s]
+  double max_estimation_time = 10.0;  ///< give up when not converged by then [s]
+  /// Ready to plan after min_estimation_time once the largest in-plane std dev is below
+  /// max_com_std [m], or once the covariance has settled (its trace changed less than
+  /// settled_covariance_change over the last 0.25 s): with the paper's noise settings the
+  /// filter's steady state is wider than max_com_std.
+  double max_com_std = 0.004;
+  double settled_covariance_change = 0.01;
+  /// The plan uses the mean of the filter's estimates over the second half of the estimation
+  /// window: a smoothing that matters with the paper's large process noise, and is harmless
+  /// with a small one.
+  bool average_estimate = true;
+  double verify_time = 0.5;             ///< averaging window after execution [s]
+  double settle_time = 0.2;             ///< after a trajectory, wait for tracking at most [s]
+  double settle_tolerance = 2e-3;       ///< tracking error that counts as settled [rad]
+  double gripper_timeout = 2.0;         ///< a grip request must complete within [s]
+  double max_invalid_data_time = 0.25;  ///< invalid sensor data tolerated while static [s]
+  double max_start_deviation = 5e-3;    ///< a trajectory must start this close to the arm [rad]
+  /// A plan must lower the weighted error by at least this fraction, else nothing moves.
+  double min_relative_improvement = 0.05;
+  /// Weights of the error compared before/after (the cost the user balances for).
+  double force_weight = 1.0;    ///< per N
+  double torque_weight = 10.0;  ///< per N m
+  double load_margin = 0.95;    ///< planned peak loads must stay below margin * limit
+  bool auto_rebalance = true;   ///< re-balance when the COM moves (beyond the paper)
+};
+
+/// What the Balancer measured in the last tick (all in T; loads are the tray's wrench at p_i).
+struct BalancerTelemetry {
+  robot::Time t = 0.0;
+  BalancerState state = BalancerState::kIdle;
+  bool data_valid = false;
+  std::array<Wrench, 2> load{};
+  Vector3 f_e = Vector3::Zero();                      ///< measured f2 - f1 (eq. 7) [N]
+  Vector3 tau_e = Vector3::Zero();                    ///< measured (tau1 + tau2)/2 (eq. 7) [N m]
+  std::array<planning::ContactWaypoint, 2> grasps{};  ///< from FK and vision
+  Vector3 p_com = Vector3::Zero();                    ///< current estimate [m]
+  Matrix2 com_covariance = Matrix2::Zero();
+  int moving_arm = -1;
+};
+
+/// The summary of the last balancing request.
+struct BalanceReport {
+  BalanceOutcome outcome = BalanceOutcome::kNone;
+  std::string_view reason;  ///< static string: which check or rule
+  robot::Time request_time = 0.0;
+  robot::Time execution_start = 0.0;
+  robot::Time execution_end = 0.0;
+  double initial_force_error = 0.0;   ///< measured |f_e| before [N]
+  double initial_torque_error = 0.0;  ///< measured |tau_e| before [N m]
+  double final_force_error = 0.0;     ///< measured |f_e| after [N]
+  double final_torque_error = 0.0;    ///< measured |tau_e| after [N m]
+  std::array<double, 2> initial_arm_force{}, final_arm_force{};
+  double plan_time_ms = 0.0;        ///< wall-clock time of planning [ms]
+  double execution_time = 0.0;      ///< [s] on the cell's clock
+  Vector3 p_com = Vector3::Zero();  ///< the estimate the plan used
+  Matrix2 com_covariance = Matrix2::Zero();
+  std::array<planning::ContactWaypoint, 2> start_grasps{}, target_grasps{};
+};
+
+class Balancer {
+ public:
+  /// @param cell the robot (every pointer set; see robot::Cell::complete())
+  /// @param planner plans the moves; must outlive the Balancer
+  /// Throws std::invalid_argument for an incomplete cell or invalid options.
+  Balancer(const robot::Cell& cell, BalancePlanner& planner, const BalancerOptions& options);
+
+  /// Configures and activates every component; kError names nothing — see log().
+  robot::ReturnType start();
+  /// Holds both arms and deactivates every component.
+  robot::ReturnType stop();
+
+  /// Asks for one balancing move (idle -> estimating). Ignored unless idle.
+  void request_balance() noexcept;
+  /// Leaves the aborted state once the cause is gone (back to idle, arms holding).
+  void reset() noexcept;
+
+  /// One control cycle at the clock's current time. Call every control_period.
+  void tick();
+  /// Ticks on the cell's clock until `t_end` (sleeping between ticks).
+  void run_until(robot::Time t_end);
+
+  BalancerState state() const noexcept { return state_; }
+  const BalancerTelemetry& telemetry() const noexcept { return telemetry_; }
+  const BalanceReport& report() const noexcept { return report_; }
+  const EventLog& log() const noexcept { return log_; }
+  const estimation::ComEstimator& estimator() const noexcept { return estimator_; }
+  /// The last plan (null before the first); valid until the next planning.
+  const BalancePlan* last_plan() const noexcept { return plan_.get(); }
+  /// Number of completed balancing requests (any outcome).
+  int completed_requests() const noexcept { return completed_requests_; }
+  const BalancerOptions& options() const noexcept { return options_; }
+
+ private:
+  struct Mean {  // running mean of a vector quantity (no allocation)
+    Vector3 sum = Vector3::Zero();
+    int n = 0;
+    void add(const Vector3& v) noexcept { sum += v, ++n; }
+    Vector3 mean() const noexcept { return n > 0 ? Vector3(sum / n) : Vector3::Zero(); }
+    void clear() noexcept { sum.setZero(), n = 0; }
+  };
+
+  bool read_inputs(robot::Time now);
+  void enter(BalancerState s, robot::Time now);
+  void finish(BalanceOutcome outcome, std::string_view reason, robot::Time now);
+  void abort(std::string_view reason, int arm, double value, robot::Time now);
+  void hold_all() noexcept;
+  void stream_holds(int except_arm) noexcept;
+  void do_planning(robot::Time now);
+  void do_checking(robot::Time now);
+  void do_executing(robot::Time now);
+
+  robot::Cell cell_;
+  BalancePlanner& planner_;
+  BalancerOptions options_;
+  motion::YumiModel yumi_;
+  SafetyMonitor monitor_;
+  estimation::ComEstimator estimator_;
+  EventLog log_;
+
+  BalancerState state_ = BalancerState::kIdle;
+  robot::Time state_entered_ = 0.0;
+  bool balance_requested_ = false;
+  BalancerTelemetry telemetry_;
+  BalanceReport report_;
+  int completed_requests_ = 0;
+
+  // Inputs of the current tick.
+  std::array<robot::JointState, 2> joints_{};
+  std::array<robot::GripperState, 2> grippers_{};
+  std::array<robot::WrenchSample, 2> samples_{};
+  robot::TrayPoseSample tray_pose_;
+  bool data_valid_ = false;
+  robot::Time invalid_since_ = -1.0;
+
+  // Holding: each arm's commanded position while it does not move.
+  std::array<robot::JointVector, 2> hold_q_{};
+
+  // Estimation window statistics.
+  Mean f_com_mean_, f_e_mean_, tau_e_mean_, p_com_mean_;
+  double trace_checkpoint_ = -1.0;
+  robot::Time trace_checkpoint_time_ = 0.0;
+  bool covariance_settled_ = false;
+  std::array<Mean, 2> arm_force_mean_;
+
+  // Execution.
+  std::unique_ptr<BalancePlan> plan_;
+  std::size_t step_ = 0;
+  robot::Time step_started_ = 0.0;
+  bool step_requested_ = false;
+  bool trajectory_done_ = false;
+  robot::Time trajectory_done_at_ = 0.0;
+};
+
+}  // namespace wrench_balancing::pipeline

@@ -1,0 +1,136 @@
+#pragma once
+/// @file
+/// The safety monitor the Balancer runs on every control tick: per-arm force and torque limits
+/// on the load each arm carries, data freshness and finiteness. Real-time: noexcept, no
+/// allocation. It judges; the Balancer acts (stops the moving arm and holds).
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <string_view>
+
+#include <wrench_balancing/core/wrench.hpp>
+#include <wrench_balancing/robot/interfaces.hpp>
+
+namespace wrench_balancing::pipeline {
+
+/// Limits of one arm on the load the tray puts on its gripper (tool weight already removed).
+struct ArmLoadLimits {
+  /// Force limit [N]: the YuMi's 0.5 kg payload less the 0.23 kg SmartGripper, times g.
+  double max_force = (0.5 - 0.23) * kStandardGravity;
+  /// Torque limit about the grasp point [N m]; not published by ABB, an assumption (see
+  /// docs/pipeline.md): 0.5 kg at 6 cm.
+  double max_torque = 0.5 * kStandardGravity * 0.06;
+};
+
+struct SafetyLimits {
+  std::array<ArmLoadLimits, 2> arms{};
+  double max_wrench_age = 0.050;       ///< a wrench older than this is stale [s]
+  double max_pose_age = 1.0;           ///< a tray pose older than this is stale [s]
+  double max_joint_state_age = 0.050;  ///< [s]
+};
+
+enum class SafetyRule : std::uint8_t {
+  kNone = 0,
+  kForceLimit,
+  kTorqueLimit,
+  kStaleWrench,
+  kStaleJointState,
+  kStaleTrayPose,
+  kNonFinite,
+  kSensorFault,
+};
+
+constexpr std::string_view to_string(SafetyRule r) noexcept {
+  switch (r) {
+    case SafetyRule::kNone:
+      return "none";
+    case SafetyRule::kForceLimit:
+      return "force_limit";
+    case SafetyRule::kTorqueLimit:
+      return "torque_limit";
+    case SafetyRule::kStaleWrench:
+      return "stale_wrench";
+    case SafetyRule::kStaleJointState:
+      return "stale_joint_state";
+    case SafetyRule::kStaleTrayPose:
+      return "stale_tray_pose";
+    case SafetyRule::kNonFinite:
+      return "non_finite";
+    case SafetyRule::kSensorFault:
+      return "sensor_fault";
+  }
+  return "unknown";
+}
+
+/// The first rule broken, the arm concerned (-1 for the tray pose), the value and the limit.
+struct SafetyVerdict {
+  SafetyRule rule = SafetyRule::kNone;
+  int arm = -1;
+  double value = 0.0;
+  double limit = 0.0;
+  bool ok() const noexcept { return rule == SafetyRule::kNone; }
+};
+
+/// What the monitor looks at in one tick.
+struct SafetyInputs {
+  robot::Time now = 0.0;
+  /// The load on each gripper: the tray's wrench at the grasp point (after preprocessing).
+  std::array<Wrench, 2> load{};
+  std::array<robot::Time, 2> wrench_stamp{};
+  std::array<robot::SampleStatus, 2> wrench_status{robot::SampleStatus::kOk,
+                                                   robot::SampleStatus::kOk};
+  std::array<robot::Time, 2> joint_stamp{};
+  robot::Time tray_pose_stamp = 0.0;
+  bool tray_pose_valid = true;
+};
+
+class SafetyMonitor {
+ public:
+  explicit SafetyMonitor(const SafetyLimits& limits = {}) noexcept : limits_(limits) {}
+
+  const SafetyLimits& limits() const noexcept { return limits_; }
+
+  /// Checks every rule, in order: sensor fault, non-finite data, staleness, load limits.
+  SafetyVerdict check(const SafetyInputs& in) const noexcept {
+    for (int i = 0; i < 2; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      if (in.wrench_status[k] == robot::SampleStatus::kFault) {
+        return {SafetyRule::kSensorFault, i, 0.0, 0.0};
+      }
+      if (!in.load[k].all_finite() || !std::isfinite(in.wrench_stamp[k])) {
+        return {SafetyRule::kNonFinite, i, 0.0, 0.0};
+      }
+      const double wrench_age = in.now - in.wrench_stamp[k];
+      if (in.wrench_status[k] == robot::SampleStatus::kMissing ||
+          !(wrench_age <= limits_.max_wrench_age)) {
+        return {SafetyRule::kStaleWrench, i, wrench_age, limits_.max_wrench_age};
+      }
+      const double joint_age = in.now - in.joint_stamp[k];
+      if (!(joint_age <= limits_.max_joint_state_age)) {
+        return {SafetyRule::kStaleJointState, i, joint_age, limits_.max_joint_state_age};
+      }
+    }
+    const double pose_age = in.now - in.tray_pose_stamp;
+    if (!in.tray_pose_valid || !(pose_age <= limits_.max_pose_age)) {
+      return {SafetyRule::kStaleTrayPose, -1, pose_age, limits_.max_pose_age};
+    }
+    for (int i = 0; i < 2; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      const double f = in.load[k].force().norm();
+      if (f > limits_.arms[k].max_force) {
+        return {SafetyRule::kForceLimit, i, f, limits_.arms[k].max_force};
+      }
+      const double tau = in.load[k].torque().norm();
+      if (tau > limits_.arms[k].max_torque) {
+        return {SafetyRule::kTorqueLimit, i, tau, limits_.arms[k].max_torque};
+      }
+    }
+    return {};
+  }
+
+ private:
+  SafetyLimits limits_;
+};
+
+}  // namespace wrench_balancing::pipeline

@@ -1,0 +1,79 @@
+#pragma once
+/// @file
+/// The paper's planning pipeline (Section III-C) as a BalancePlanner:
+///   1. Problem 1 (eq. 10-11) by multi-start SLSQP from the current grasps -> p1*, p2*;
+///   2. target nodes and angles on the DMG, Algorithm 1 (load-aware by default) -> contact
+///      paths and the arm order;
+///   3. for each arm, contact path -> gripper poses -> IK -> a time-parameterised trajectory;
+///   4. the execution plan (loosen, slide, grip; one arm at a time).
+/// Beyond the paper, the loads are predicted with the wrench model at every interpolated
+/// configuration of the whole sequence (not only at the end), for the Balancer's checks.
+/// The DMG is built once, in the constructor.
+
+#include <memory>
+#include <vector>
+
+#include <wrench_balancing/model/gripper.hpp>
+#include <wrench_balancing/model/tray.hpp>
+#include <wrench_balancing/motion/execution_plan.hpp>
+#include <wrench_balancing/motion/sliding_motion.hpp>
+#include <wrench_balancing/optimization/balancing_solver.hpp>
+#include <wrench_balancing/optimization/grasp_region.hpp>
+#include <wrench_balancing/pipeline/balance_planner.hpp>
+#include <wrench_balancing/planning/dmg.hpp>
+#include <wrench_balancing/planning/in_hand_planner.hpp>
+
+namespace wrench_balancing::pipeline {
+
+struct StandardPlannerConfig {
+  model::TrayModel tray = model::TrayModel::paper_tray();
+  model::GripperModel gripper = model::GripperModel::yumi_smart_gripper();
+  /// Objects the planner knows about (e.g. seen by the camera): DMG obstacles.
+  std::vector<model::PlacedObject> known_objects;
+  optimization::BalancingWeights weights;
+  /// The grasp regions g_i(p_i) <= 0; default: each grasp on its side, in the graspable band,
+  /// without the outline edges in `unreachable_edges`.
+  optimization::GraspRegions regions;
+  bool regions_set = false;  ///< false: side_regions(tray, gripper, ..., unreachable_edges)
+  /// Outline edges the arms cannot reach (edge i joins vertex i to i+1). Default {0}: the paper
+  /// tray's far (-y) long edge, which the YuMi cannot reach with the approach normal to it at
+  /// motion::default_tray_pose() (docs/motion.md).
+  std::vector<std::size_t> unreachable_edges{0};
+  optimization::MultiStartOptions multistart;
+  optimization::SolverOptions solver;
+  planning::DmgOptions dmg;
+  planning::PlannerOptions in_hand;
+  motion::YumiModelOptions yumi;
+  motion::MotionOptions motion;
+  motion::GripOptions grip;
+};
+
+class StandardPlanner final : public BalancePlanner {
+ public:
+  /// Builds the DMG of the tray. Throws std::invalid_argument for invalid models or options.
+  explicit StandardPlanner(const StandardPlannerConfig& config);
+
+  std::unique_ptr<BalancePlan> plan(const PlanRequest& request) override;
+
+  const planning::Dmg& dmg() const noexcept { return dmg_; }
+  const StandardPlannerConfig& config() const noexcept { return config_; }
+  /// The optimiser's answer of the last plan() call.
+  const optimization::BalancingResult& last_optimization() const noexcept { return last_opt_; }
+  /// Algorithm 1's answer of the last plan() call.
+  const planning::InHandPlan& last_in_hand() const noexcept { return last_in_hand_; }
+
+ private:
+  StandardPlannerConfig config_;
+  planning::Dmg dmg_;
+  motion::YumiModel yumi_;
+  planning::InHandWorkspace workspace_;
+  planning::ObstacleSet objects_;
+  optimization::BalancingResult last_opt_;
+  planning::InHandPlan last_in_hand_;
+};
+
+/// The predicted balance of one configuration (eq. 1-9); zeros when degenerate.
+PredictedBalance predict_balance(const Vector2& p1, const Vector2& p2, const Vector3& p_com,
+                                 const Vector3& f_com);
+
+}  // namespace wrench_balancing::pipeline

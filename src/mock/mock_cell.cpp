@@ -1,0 +1,523 @@
+#include <wrench_balancing/mock/mock_cell.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include <wrench_balancing/core/angles.hpp>
+#include <wrench_balancing/motion/sliding_motion.hpp>
+
+namespace wrench_balancing::mock {
+namespace {
+
+using robot::ReturnType;
+using robot::Time;
+
+constexpr std::size_t idx(int i) { return static_cast<std::size_t>(i); }
+
+// The wrist sensor's frame S: link 7's axes, origin at the sensor's tool-side face.
+RigidTransform link7_to_sensor(const motion::YumiModelOptions& options) {
+  RigidTransform X = RigidTransform::Identity();
+  X.translate(Vector3(0, 0, options.with_ft_sensor ? options.ft_sensor_length : 0.0));
+  return X;
+}
+
+// A component whose lifecycle is a plain state variable.
+template <typename Base>
+class SimComponent : public Base {
+ public:
+  explicit SimComponent(std::string name) : name_(std::move(name)) {}
+  ReturnType configure() override {
+    state_ = robot::LifecycleState::kInactive;
+    return ReturnType::kOk;
+  }
+  ReturnType activate() override {
+    if (state_ == robot::LifecycleState::kUnconfigured) return ReturnType::kError;
+    state_ = robot::LifecycleState::kActive;
+    return ReturnType::kOk;
+  }
+  ReturnType deactivate() override {
+    state_ = robot::LifecycleState::kInactive;
+    return ReturnType::kOk;
+  }
+  robot::LifecycleState lifecycle_state() const noexcept override { return state_; }
+  std::string_view name() const noexcept override { return name_; }
+
+ protected:
+  bool active() const noexcept { return state_ == robot::LifecycleState::kActive; }
+
+ private:
+  std::string name_;
+  robot::LifecycleState state_ = robot::LifecycleState::kUnconfigured;
+};
+
+}  // namespace
+
+struct MockCell::Impl {
+  struct ArmSim {
+    robot::JointVector q = robot::JointVector::Zero();
+    robot::JointVector qd = robot::JointVector::Zero();
+    robot::JointVector q_ref = robot::JointVector::Zero();
+    robot::JointVector qd_ref = robot::JointVector::Zero();
+  };
+  struct GripperSim {
+    robot::GripperMode mode = robot::GripperMode::kHolding;
+    double force = 20.0;
+    double target_force = 20.0;
+    Time done_at = -1.0;  // pending request completes then
+  };
+  struct SensorSim {
+    robot::WrenchSample latest;
+    double next_sample = 0.0;
+    std::uint32_t sequence = 0;
+  };
+
+  class Arm final : public SimComponent<robot::Arm> {
+   public:
+    Arm(Impl& sim, int i, std::string name) : SimComponent(std::move(name)), sim_(sim), i_(i) {}
+    ReturnType read(robot::JointState& s) noexcept override {
+      if (!active()) return ReturnType::kError;
+      const ArmSim& a = sim_.arms[idx(i_)];
+      s.stamp = sim_.t;
+      s.position = a.q;
+      s.velocity = a.qd;
+      return ReturnType::kOk;
+    }
+    ReturnType write(const robot::JointCommand& c) noexcept override {
+      if (!active()) return ReturnType::kError;
+      const auto& chain = sim_.yumi.chain(static_cast<planning::Arm>(i_));
+      ArmSim& a = sim_.arms[idx(i_)];
+      if (!c.position.allFinite() || !c.velocity.allFinite() || !chain.within_limits(c.position) ||
+          (c.position - a.q).cwiseAbs().maxCoeff() > sim_.config.max_reference_jump) {
+        ++sim_.rejected_references;
+        return ReturnType::kError;
+      }
+      a.q_ref = c.position;
+      a.qd_ref = c.velocity;
+      return ReturnType::kOk;
+    }
+    ReturnType hold() noexcept override {
+      ArmSim& a = sim_.arms[idx(i_)];
+      a.q_ref = a.q;
+      a.qd_ref.setZero();
+      return ReturnType::kOk;
+    }
+
+   private:
+    Impl& sim_;
+    int i_;
+  };
+
+  class Gripper final : public SimComponent<robot::Gripper> {
+   public:
+    Gripper(Impl& sim, int i, std::string name) : SimComponent(std::move(name)), sim_(sim), i_(i) {}
+    ReturnType read(robot::GripperState& s) noexcept override {
+      if (!active()) return ReturnType::kError;
+      const GripperSim& g = sim_.grippers[idx(i_)];
+      s.stamp = sim_.t;
+      s.busy = g.done_at >= 0.0;
+      s.mode = s.busy ? robot::GripperMode::kMoving : g.mode;
+      s.force = g.force;
+      s.width = sim_.config.tray.thickness;
+      return ReturnType::kOk;
+    }
+    ReturnType request_grip(double force) noexcept override { return request(force); }
+    ReturnType request_slide(double force) noexcept override { return request(force); }
+
+   private:
+    ReturnType request(double force) noexcept {
+      if (!active() || !std::isfinite(force) || force < sim_.config.gripper.min_grip_force ||
+          force > sim_.config.gripper.max_grip_force) {
+        return ReturnType::kError;
+      }
+      GripperSim& g = sim_.grippers[idx(i_)];
+      g.target_force = force;
+      g.done_at = sim_.t + sim_.config.gripper_latency;
+      return ReturnType::kOk;
+    }
+    Impl& sim_;
+    int i_;
+  };
+
+  class Sensor final : public SimComponent<robot::WrenchSensor> {
+   public:
+    Sensor(Impl& sim, int i, std::string name) : SimComponent(std::move(name)), sim_(sim), i_(i) {}
+    ReturnType read(robot::WrenchSample& s) noexcept override {
+      if (!active()) return ReturnType::kError;
+      s = sim_.sensors[idx(i_)].latest;
+      return ReturnType::kOk;
+    }
+
+   private:
+    Impl& sim_;
+    int i_;
+  };
+
+  class TrayPose final : public SimComponent<robot::TrayPoseSource> {
+   public:
+    explicit TrayPose(Impl& sim) : SimComponent("camera"), sim_(sim) {}
+    ReturnType read(robot::TrayPoseSample& s) noexcept override {
+      if (!active()) return ReturnType::kError;
+      s = sim_.vision;
+      return ReturnType::kOk;
+    }
+
+   private:
+    Impl& sim_;
+  };
+
+  class Clock final : public robot::Clock {
+   public:
+    explicit Clock(MockCell& cell) : cell_(cell) {}
+    Time now() const noexcept override { return cell_.now(); }
+    void sleep_until(Time t) override { cell_.advance_to(t); }
+
+   private:
+    MockCell& cell_;
+  };
+
+  explicit Impl(const MockCellConfig& c)
+      : config(c),
+        yumi(c.yumi),
+        rng(c.seed),
+        arm_components{Arm(*this, 0, "right arm"), Arm(*this, 1, "left arm")},
+        gripper_components{Gripper(*this, 0, "right gripper"), Gripper(*this, 1, "left gripper")},
+        sensor_components{Sensor(*this, 0, "right F/T sensor"),
+                          Sensor(*this, 1, "left F/T sensor")},
+        tray_pose_component(*this) {}
+
+  MockCellConfig config;
+  motion::YumiModel yumi;
+  std::mt19937 rng;
+  Time t = 0.0;
+  std::array<ArmSim, 2> arms{};
+  std::array<GripperSim, 2> grippers{};
+  std::array<SensorSim, 2> sensors{};
+  robot::TrayPoseSample vision;
+  double next_vision = 0.0;
+  std::size_t next_event = 0;
+  std::size_t rejected_references = 0;
+  MockTruth truth;
+  std::array<Arm, 2> arm_components;
+  std::array<Gripper, 2> gripper_components;
+  std::array<Sensor, 2> sensor_components;
+  TrayPose tray_pose_component;
+  std::unique_ptr<Clock> clock;
+  RigidTransform X_TB = RigidTransform::Identity();    // inverse of the true tray pose
+  RigidTransform X_L7_S = RigidTransform::Identity();  // link 7 -> sensor frame
+  RigidTransform X_L7_G = RigidTransform::Identity();  // link 7 -> TCP
+  std::array<RigidTransform, 2> X_BS{RigidTransform::Identity(), RigidTransform::Identity()};
+  std::array<RigidTransform, 2> X_TG{RigidTransform::Identity(), RigidTransform::Identity()};
+
+  bool fault_active(FaultKind kind, int arm) const {
+    for (const auto& f : config.faults) {
+      if (f.kind == kind && (f.arm == arm || arm < 0) && t >= f.start && t < f.end) return true;
+    }
+    return false;
+  }
+  const Fault* find_fault(FaultKind kind, int arm) const {
+    for (const auto& f : config.faults) {
+      if (f.kind == kind && (f.arm == arm || arm < 0) && t >= f.start && t < f.end) return &f;
+    }
+    return nullptr;
+  }
+
+  Vector3 p_T3(const planning::ContactWaypoint& w) const {
+    return Vector3(w.p_T.x(), w.p_T.y(), 0);
+  }
+
+  // Forward kinematics once per arm and step: link 7, then the sensor and TCP frames from it.
+  void update_kinematics() {
+    for (int i = 0; i < 2; ++i) {
+      const RigidTransform X_BL7 =
+          yumi.link7_pose(motion::yumi_side(static_cast<planning::Arm>(i)), arms[idx(i)].q);
+      X_BS[idx(i)] = X_BL7 * X_L7_S;
+      X_TG[idx(i)] = X_TB * X_BL7 * X_L7_G;
+    }
+  }
+
+  void fail(const std::string& why) {
+    if (truth.dropped) return;
+    truth.dropped = true;
+    truth.failure = why;
+  }
+
+  void apply_events() {
+    while (next_event < config.events.size() && config.events[next_event].t <= t) {
+      const ObjectEvent& e = config.events[next_event++];
+      if (e.add) {
+        truth.objects.push_back(e.object);
+      } else {
+        auto& objs = truth.objects;
+        objs.erase(std::remove_if(objs.begin(), objs.end(),
+                                  [&](const model::PlacedObject& o) { return o.name == e.name; }),
+                   objs.end());
+      }
+    }
+  }
+
+  void step_arms(double dt) {
+    const double alpha = 1.0 - std::exp(-dt / std::max(config.arm_time_constant, 1e-9));
+    for (auto& a : arms) {
+      const robot::JointVector q_old = a.q;
+      a.q += alpha * (a.q_ref - a.q);
+      a.qd = (a.q - q_old) / dt;
+    }
+  }
+
+  void step_grippers() {
+    for (auto& g : grippers) {
+      if (g.done_at >= 0.0 && t >= g.done_at) {
+        g.force = g.target_force;
+        g.done_at = -1.0;
+        if (g.force >= config.hold_force_min) {
+          g.mode = robot::GripperMode::kHolding;
+        } else if (g.force <= config.slide_force_max && g.force > 0.0) {
+          g.mode = robot::GripperMode::kSliding;
+        } else if (g.force == 0.0) {
+          g.mode = robot::GripperMode::kOpen;
+        } else {
+          g.mode = robot::GripperMode::kHolding;  // between: treated as a (weak) hold
+        }
+      }
+    }
+  }
+
+  void step_contacts(double dt) {
+    bool any_sliding = false;
+    int holding = 0;
+    for (int i = 0; i < 2; ++i) {
+      const GripperSim& g = grippers[idx(i)];
+      const Vector3 p = X_TG[idx(i)].translation();
+      const Vector3 z_G = X_TG[idx(i)].linear().col(2);
+      auto& contact = truth.contacts[idx(i)];
+      if (g.mode == robot::GripperMode::kOpen) {
+        continue;
+      }
+      if (g.mode == robot::GripperMode::kSliding && g.done_at < 0.0) {
+        any_sliding = true;
+        if (std::abs(p.z() + 0.5 * config.tray.thickness) > config.contact_tolerance) {
+          fail("gripper " + std::to_string(i + 1) + " lost contact with the tray while sliding");
+        }
+        contact.p_T = p.head<2>();
+        contact.theta = std::atan2(z_G.y(), z_G.x());
+        if (!config.tray.outline.contains(contact.p_T)) {
+          fail("gripper " + std::to_string(i + 1) + " slid off the tray");
+        }
+      } else {
+        ++holding;
+        if ((p.head<2>() - contact.p_T).norm() > config.drag_tolerance) {
+          fail("arm " + std::to_string(i + 1) +
+               " moved while its gripper held the tray: tray dragged");
+        }
+      }
+    }
+    if (holding == 0) fail("neither gripper holds the tray: it slipped out");
+    // An object sliding on the tray (fault): moves while a gripper slides.
+    for (const auto& f : config.faults) {
+      if (f.kind != FaultKind::kObjectSlides || !(t >= f.start && t < f.end) || !any_sliding)
+        continue;
+      for (auto& o : truth.objects) {
+        if (o.name != f.object) continue;
+        const Vector2 d = f.direction.normalized() * f.magnitude * dt;
+        o.com += d;
+        o.footprint = o.footprint.transformed(0.0, d);
+      }
+    }
+  }
+
+  void update_loads() {
+    const Vector3 g_T = config.X_BT.linear().transpose() * Vector3(0, 0, -kStandardGravity);
+    truth.load = model::combined_load(config.tray, truth.objects, g_T);
+    const auto r = model::evaluate(p_T3(truth.contacts[0]), p_T3(truth.contacts[1]),
+                                   truth.load.p_com, truth.load.f_com);
+    if (r.status != Status::kOk) {
+      fail("the grasps coincide: the wrench model is undefined");
+      return;
+    }
+    truth.wrenches = r.quantities;
+    const std::array<Vector3, 2> f{r.quantities.f1, r.quantities.f2};
+    const std::array<Vector3, 2> tau{r.quantities.tau1, r.quantities.tau2};
+    for (int i = 0; i < 2; ++i) {
+      const auto k = idx(i);
+      truth.arm_force[k] = f[k].norm();
+      truth.arm_torque[k] = tau[k].norm();
+      const double ratio = std::max(truth.arm_force[k] / config.payload[k].max_force,
+                                    truth.arm_torque[k] / config.payload[k].max_torque);
+      truth.peak_load_ratio = std::max(truth.peak_load_ratio, ratio);
+      if (truth.arm_force[k] > config.payload[k].max_force) {
+        fail("arm " + std::to_string(i + 1) + " overloaded: force " +
+             std::to_string(truth.arm_force[k]) + " N above its limit");
+      } else if (truth.arm_torque[k] > config.payload[k].max_torque) {
+        fail("arm " + std::to_string(i + 1) + " overloaded: torque " +
+             std::to_string(truth.arm_torque[k]) + " N m above its limit");
+      }
+    }
+  }
+
+  void sample_sensors() {
+    std::normal_distribution<double> n01(0.0, 1.0);
+    for (int i = 0; i < 2; ++i) {
+      SensorSim& s = sensors[idx(i)];
+      if (t + 1e-12 < s.next_sample) continue;
+      s.next_sample += 1.0 / config.sensor_rate;
+      if (fault_active(FaultKind::kSensorDropout, i)) {
+        s.latest.status = robot::SampleStatus::kMissing;
+        continue;
+      }
+      if (fault_active(FaultKind::kStaleSensor, i)) continue;  // the old sample stays
+      const Vector3 f = i == 0 ? truth.wrenches.f1 : truth.wrenches.f2;
+      const Vector3 tau = i == 0 ? truth.wrenches.tau1 : truth.wrenches.tau2;
+      estimation::ToolParameters tool = config.tools[idx(i)];
+      if (const Fault* drift = find_fault(FaultKind::kBiasDrift, i)) {
+        tool.bias_S.force().z() += drift->magnitude * (t - drift->start);
+      }
+      Wrench reading = estimation::synthesize_raw_reading(
+          Wrench(f, tau), p_T3(truth.contacts[idx(i)]), X_BS[idx(i)], config.X_BT, tool);
+      reading.force() += config.force_noise * Vector3(n01(rng), n01(rng), n01(rng));
+      reading.torque() += config.torque_noise * Vector3(n01(rng), n01(rng), n01(rng));
+      if (const Fault* spike = find_fault(FaultKind::kSensorSpike, i)) {
+        reading.force().z() += spike->magnitude;
+      }
+      if (fault_active(FaultKind::kSensorNaN, i)) {
+        reading.force().x() = std::numeric_limits<double>::quiet_NaN();
+      }
+      s.latest.stamp = t;
+      s.latest.sequence = ++s.sequence;
+      s.latest.status = fault_active(FaultKind::kSensorFault, i) ? robot::SampleStatus::kFault
+                                                                 : robot::SampleStatus::kOk;
+      s.latest.F_S = reading;
+    }
+  }
+
+  void sample_vision() {
+    if (t + 1e-12 < next_vision) return;
+    next_vision += 1.0 / config.vision_rate;
+    if (fault_active(FaultKind::kVisionDropout, -1)) return;
+    std::normal_distribution<double> n01(0.0, 1.0);
+    RigidTransform X = config.X_BT;
+    X.translation() += config.vision_position_noise * Vector3(n01(rng), n01(rng), n01(rng));
+    const Vector3 w = config.vision_rotation_noise * Vector3(n01(rng), n01(rng), n01(rng));
+    X.linear() =
+        (Eigen::AngleAxisd(w.norm(), w.norm() > 0 ? Vector3(w.normalized()) : Vector3::UnitZ()) *
+         X.linear())
+            .eval();
+    if (const Fault* offset = find_fault(FaultKind::kTrayPoseOffset, -1)) {
+      X.translation() += offset->magnitude * offset->direction3.normalized();
+    }
+    vision.stamp = t;
+    vision.valid = true;
+    vision.X_BT = X;
+    vision.covariance.setZero();
+    vision.covariance.diagonal().head<3>().setConstant(std::pow(config.vision_position_noise, 2));
+    vision.covariance.diagonal().tail<3>().setConstant(std::pow(config.vision_rotation_noise, 2));
+  }
+
+  void step(double dt) {
+    t += dt;
+    truth.t = t;
+    apply_events();
+    step_arms(dt);
+    update_kinematics();
+    step_grippers();
+    step_contacts(dt);
+    update_loads();
+    sample_sensors();
+    sample_vision();
+  }
+};
+
+MockCellConfig MockCellConfig::paper_cell() {
+  MockCellConfig c;
+  c.X_BT = motion::default_tray_pose();
+  c.initial_grasps[0] = {Vector2(-0.13, 0.0), 0.0};  // right arm, approaching along +x
+  c.initial_grasps[1] = {Vector2(0.13, 0.0), kPi};   // left arm, approaching along -x
+  for (auto& tool : c.tools) {
+    // The SmartGripper below the sensor: 0.23 kg, COM 8.2, 11.7, 52 mm in the gripper base,
+    // which sits 7 mm below the sensor and turned by pi about z (facts/yumi.md §2).
+    tool.mass = c.gripper.mass;
+    tool.p_SoC = Vector3(-0.0082, -0.0117, 0.007 + 0.052);
+    tool.bias_S = Wrench(Vector3(0.3, -0.2, 0.5), Vector3(0.01, -0.02, 0.005));
+  }
+  return c;
+}
+
+MockCell::MockCell(const MockCellConfig& config) : impl_(std::make_unique<Impl>(config)) {
+  config.tray.validate();
+  config.gripper.validate();
+  if (!(config.physics_dt > 0.0) || !(config.sensor_rate > 0.0) || !(config.vision_rate > 0.0)) {
+    throw_invalid_argument("MockCellConfig", "physics_dt/sensor_rate/vision_rate",
+                           config.physics_dt, "must be positive");
+  }
+  Impl& s = *impl_;
+  s.clock = std::make_unique<Impl::Clock>(*this);
+  s.truth.objects = config.objects;
+  std::sort(s.config.events.begin(), s.config.events.end(),
+            [](const ObjectEvent& a, const ObjectEvent& b) { return a.t < b.t; });
+  // Put each arm on its initial grasp by IK (both flips tried, nearest a neutral seed).
+  for (int i = 0; i < 2; ++i) {
+    const auto arm = static_cast<planning::Arm>(i);
+    const auto& grasp = config.initial_grasps[idx(i)];
+    if (!config.tray.outline.contains(grasp.p_T)) {
+      throw_invalid_argument(
+          "MockCellConfig", "initial_grasps[" + std::to_string(i) + "]",
+          "(" + std::to_string(grasp.p_T.x()) + ", " + std::to_string(grasp.p_T.y()) + ")",
+          "must lie on the tray");
+    }
+    const auto& chain = s.yumi.chain(arm);
+    const robot::JointVector seed = 0.5 * (chain.lower_limits() + chain.upper_limits());
+    const motion::GraspIkResult ik =
+        motion::solve_grasp_ik(s.yumi, arm, grasp, config.X_BT, config.tray.thickness, seed);
+    if (ik.status != Status::kOk) {
+      throw_invalid_argument("MockCellConfig", "initial_grasps[" + std::to_string(i) + "]",
+                             "unreachable", "no IK solution for this grasp at this tray pose");
+    }
+    s.arms[idx(i)].q = s.arms[idx(i)].q_ref = ik.q;
+    s.truth.contacts[idx(i)] = grasp;
+  }
+  s.X_TB = config.X_BT.inverse();
+  s.X_L7_S = link7_to_sensor(s.yumi.options());
+  s.X_L7_G = motion::YumiModel::link7_to_tcp(s.yumi.options());
+  s.update_kinematics();
+  s.apply_events();
+  s.update_loads();
+  s.sample_sensors();
+  s.sample_vision();
+}
+
+MockCell::~MockCell() = default;
+
+robot::Cell MockCell::cell() {
+  Impl& s = *impl_;
+  robot::Cell c;
+  for (std::size_t i = 0; i < 2; ++i) {
+    c.arms[i] = &s.arm_components[i];
+    c.grippers[i] = &s.gripper_components[i];
+    c.sensors[i] = &s.sensor_components[i];
+  }
+  c.tray_pose = &s.tray_pose_component;
+  c.clock = s.clock.get();
+  return c;
+}
+
+void MockCell::advance_to(robot::Time t) {
+  Impl& s = *impl_;
+  while (s.t + 0.5 * s.config.physics_dt <= t) s.step(s.config.physics_dt);
+}
+
+robot::Time MockCell::now() const noexcept { return impl_->t; }
+const MockTruth& MockCell::truth() const noexcept { return impl_->truth; }
+const MockCellConfig& MockCell::config() const noexcept { return impl_->config; }
+const motion::YumiModel& MockCell::yumi() const noexcept { return impl_->yumi; }
+
+std::array<robot::JointVector, 2> MockCell::joint_positions() const {
+  return {impl_->arms[0].q, impl_->arms[1].q};
+}
+
+RigidTransform MockCell::sensor_pose(const motion::YumiModel& yumi, planning::Arm arm,
+                                     const robot::JointVector& q) {
+  return yumi.link7_pose(motion::yumi_side(arm), q) * link7_to_sensor(yumi.options());
+}
+
+}  // namespace wrench_balancing::mock

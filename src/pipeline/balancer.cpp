@@ -1,0 +1,499 @@
+#include <wrench_balancing/pipeline/balancer.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include <wrench_balancing/core/assert.hpp>
+
+namespace wrench_balancing::pipeline {
+namespace {
+
+using robot::ReturnType;
+using robot::Time;
+
+constexpr std::size_t k(int i) { return static_cast<std::size_t>(i); }
+
+// The wrist sensor's frame S: link 7's axes, origin at the sensor's tool-side face (the same
+// frame the mock backend and the YuMi adapter report readings in).
+RigidTransform sensor_pose(const motion::YumiModel& yumi, int arm, const robot::JointVector& q) {
+  RigidTransform X = yumi.link7_pose(motion::yumi_side(static_cast<planning::Arm>(arm)), q);
+  X.translate(Vector3(0, 0, yumi.options().with_ft_sensor ? yumi.options().ft_sensor_length : 0.0));
+  return X;
+}
+
+// The weighted error the plan is judged by (the user's balance objective).
+double weighted_error(double force_error, double torque_error, const BalancerOptions& o) {
+  return o.force_weight * force_error + o.torque_weight * torque_error;
+}
+
+}  // namespace
+
+Balancer::Balancer(const robot::Cell& cell, BalancePlanner& planner, const BalancerOptions& options)
+    : cell_(cell),
+      planner_(planner),
+      options_(options),
+      yumi_(options.yumi),
+      monitor_(options.safety),
+      estimator_(options.estimator) {
+  if (!cell.complete()) {
+    throw_invalid_argument("Balancer", "cell", "incomplete",
+                           "every arm, gripper, sensor, the tray pose source and the clock are "
+                           "required");
+  }
+  if (!(options.control_period > 0.0) || !std::isfinite(options.control_period)) {
+    throw_invalid_argument("BalancerOptions", "control_period", options.control_period,
+                           "must be positive");
+  }
+  if (!(options.tray_thickness > 0.0)) {
+    throw_invalid_argument("BalancerOptions", "tray_thickness", options.tray_thickness,
+                           "must be positive");
+  }
+  if (!(options.min_estimation_time >= 0.0) ||
+      !(options.max_estimation_time >= options.min_estimation_time)) {
+    throw_invalid_argument("BalancerOptions", "max_estimation_time", options.max_estimation_time,
+                           "must be >= min_estimation_time >= 0");
+  }
+  if (!(options.load_margin > 0.0 && options.load_margin <= 1.0)) {
+    throw_invalid_argument("BalancerOptions", "load_margin", options.load_margin,
+                           "must be in (0, 1]");
+  }
+}
+
+ReturnType Balancer::start() {
+  std::array<robot::Component*, 7> components{
+      cell_.arms[0],    cell_.arms[1],    cell_.grippers[0], cell_.grippers[1],
+      cell_.sensors[0], cell_.sensors[1], cell_.tray_pose};
+  for (robot::Component* c : components) {
+    if (c->lifecycle_state() == robot::LifecycleState::kUnconfigured &&
+        c->configure() != ReturnType::kOk) {
+      log_.record(cell_.clock->now(), EventKind::kInfo, "configure failed");
+      return ReturnType::kError;
+    }
+    if (c->lifecycle_state() != robot::LifecycleState::kActive &&
+        c->activate() != ReturnType::kOk) {
+      log_.record(cell_.clock->now(), EventKind::kInfo, "activate failed");
+      return ReturnType::kError;
+    }
+  }
+  for (int i = 0; i < 2; ++i) {
+    robot::JointState js;
+    if (cell_.arms[k(i)]->read(js) != ReturnType::kOk) return ReturnType::kError;
+    hold_q_[k(i)] = js.position;
+  }
+  enter(BalancerState::kIdle, cell_.clock->now());
+  return ReturnType::kOk;
+}
+
+ReturnType Balancer::stop() {
+  hold_all();
+  ReturnType result = ReturnType::kOk;
+  std::array<robot::Component*, 7> components{
+      cell_.arms[0],    cell_.arms[1],    cell_.grippers[0], cell_.grippers[1],
+      cell_.sensors[0], cell_.sensors[1], cell_.tray_pose};
+  for (robot::Component* c : components) {
+    if (c->deactivate() != ReturnType::kOk) result = ReturnType::kError;
+  }
+  return result;
+}
+
+void Balancer::request_balance() noexcept {
+  if (state_ == BalancerState::kIdle) balance_requested_ = true;
+}
+
+void Balancer::reset() noexcept {
+  if (state_ != BalancerState::kAborted) return;
+  hold_all();
+  enter(BalancerState::kIdle, cell_.clock->now());
+}
+
+void Balancer::run_until(Time t_end) {
+  Time t = cell_.clock->now();
+  while (t < t_end - 1e-12) {
+    tick();
+    t += options_.control_period;
+    cell_.clock->sleep_until(t);
+  }
+}
+
+void Balancer::enter(BalancerState s, Time now) {
+  state_ = s;
+  state_entered_ = now;
+  telemetry_.state = s;
+  log_.record(now, EventKind::kStateChange, to_string(s));
+}
+
+void Balancer::finish(BalanceOutcome outcome, std::string_view reason, Time now) {
+  report_.outcome = outcome;
+  report_.reason = reason;
+  ++completed_requests_;
+  enter(outcome == BalanceOutcome::kAborted ? BalancerState::kAborted : BalancerState::kIdle, now);
+}
+
+void Balancer::abort(std::string_view reason, int arm, double value, Time now) {
+  hold_all();
+  log_.record(now, EventKind::kSafetyStop, reason, arm, value);
+  const bool request_open = state_ != BalancerState::kIdle && state_ != BalancerState::kAborted;
+  if (request_open) {
+    if (report_.execution_start > 0.0 && report_.execution_end == 0.0) {
+      report_.execution_end = now;
+      report_.execution_time = now - report_.execution_start;
+    }
+    finish(BalanceOutcome::kAborted, reason, now);
+  } else {
+    report_.outcome = BalanceOutcome::kAborted;
+    report_.reason = reason;
+    enter(BalancerState::kAborted, now);
+  }
+}
+
+void Balancer::hold_all() noexcept {
+  for (int i = 0; i < 2; ++i) {
+    cell_.arms[k(i)]->hold();
+    robot::JointState js;
+    if (cell_.arms[k(i)]->read(js) == ReturnType::kOk) hold_q_[k(i)] = js.position;
+  }
+}
+
+void Balancer::stream_holds(int except_arm) noexcept {
+  for (int i = 0; i < 2; ++i) {
+    if (i == except_arm) continue;
+    robot::JointCommand cmd;
+    cmd.position = hold_q_[k(i)];
+    cmd.velocity.setZero();
+    cell_.arms[k(i)]->write(cmd);
+  }
+}
+
+// Reads every input and turns the raw wrenches into the tray's wrench at each grasp (in T).
+// Returns whether the data is complete and valid for the estimator and the monitor.
+bool Balancer::read_inputs(Time now) {
+  bool ok = true;
+  for (int i = 0; i < 2; ++i) {
+    ok &= cell_.arms[k(i)]->read(joints_[k(i)]) == ReturnType::kOk;
+    ok &= cell_.grippers[k(i)]->read(grippers_[k(i)]) == ReturnType::kOk;
+    ok &= cell_.sensors[k(i)]->read(samples_[k(i)]) == ReturnType::kOk;
+  }
+  ok &= cell_.tray_pose->read(tray_pose_) == ReturnType::kOk;
+  telemetry_.t = now;
+  const RigidTransform X_TB = tray_pose_.X_BT.inverse();
+  for (int i = 0; i < 2; ++i) {
+    const auto arm = static_cast<planning::Arm>(i);
+    const RigidTransform X_TG = X_TB * yumi_.chain(arm).tip_pose(joints_[k(i)].position);
+    const Vector3 z_G = X_TG.linear().col(2);
+    telemetry_.grasps[k(i)] = {X_TG.translation().head<2>(), std::atan2(z_G.y(), z_G.x())};
+    estimation::RawWrenchSample raw;
+    raw.F_So_S_raw = samples_[k(i)].F_S;
+    raw.X_BS = sensor_pose(yumi_, i, joints_[k(i)].position);
+    raw.X_BT = tray_pose_.X_BT;
+    raw.p_TG = Vector3(telemetry_.grasps[k(i)].p_T.x(), telemetry_.grasps[k(i)].p_T.y(), 0.0);
+    const estimation::PreprocessedWrench pre =
+        estimation::preprocess_wrench(raw, options_.tools[k(i)], options_.preprocessing);
+    if (pre.status == Status::kOk) {
+      telemetry_.load[k(i)] = pre.F_G_T;
+    } else {
+      telemetry_.load[k(i)] = Wrench(Vector3::Constant(std::nan("")), Vector3::Zero());
+      ok = false;
+    }
+    ok &= samples_[k(i)].status == robot::SampleStatus::kOk;
+  }
+  telemetry_.f_e = telemetry_.load[1].force() - telemetry_.load[0].force();              // eq. (7)
+  telemetry_.tau_e = 0.5 * (telemetry_.load[0].torque() + telemetry_.load[1].torque());  // eq. (7)
+  return ok;
+}
+
+void Balancer::tick() {
+  const Time now = cell_.clock->now();
+  data_valid_ = read_inputs(now);
+  telemetry_.data_valid = data_valid_;
+  telemetry_.state = state_;
+
+  // --- Safety monitor, every tick. ---
+  SafetyInputs in;
+  in.now = now;
+  for (int i = 0; i < 2; ++i) {
+    in.load[k(i)] = telemetry_.load[k(i)];
+    in.wrench_stamp[k(i)] = samples_[k(i)].stamp;
+    in.wrench_status[k(i)] = samples_[k(i)].status;
+    in.joint_stamp[k(i)] = joints_[k(i)].stamp;
+  }
+  in.tray_pose_stamp = tray_pose_.stamp;
+  in.tray_pose_valid = tray_pose_.valid;
+  const SafetyVerdict verdict = monitor_.check(in);
+  const bool moving = state_ == BalancerState::kExecuting;
+  if (!verdict.ok() && state_ != BalancerState::kAborted) {
+    const bool load_rule =
+        verdict.rule == SafetyRule::kForceLimit || verdict.rule == SafetyRule::kTorqueLimit;
+    if (load_rule || moving) {
+      abort(to_string(verdict.rule), verdict.arm, verdict.value, now);
+    } else {
+      // Static arms are safe on stale or invalid data for a while: skip the data, and abort
+      // only when it stays bad (we never start a motion on it).
+      if (invalid_since_ < 0.0) {
+        invalid_since_ = now;
+        log_.record(now, EventKind::kMeasurementRejected, to_string(verdict.rule), verdict.arm);
+      } else if (now - invalid_since_ > options_.max_invalid_data_time) {
+        abort(to_string(verdict.rule), verdict.arm, verdict.value, now);
+      }
+    }
+  } else if (verdict.ok()) {
+    invalid_since_ = -1.0;
+  }
+  const bool usable = verdict.ok() && data_valid_;
+
+  // --- Estimation while no arm moves (the paper keeps the estimate fixed during a task). ---
+  if (usable && !moving && state_ != BalancerState::kAborted) {
+    estimation::ComMeasurement m;
+    m.f1 = telemetry_.load[0].force();
+    m.tau1 = telemetry_.load[0].torque();
+    m.f2 = telemetry_.load[1].force();
+    m.tau2 = telemetry_.load[1].torque();
+    m.p1 = Vector3(telemetry_.grasps[0].p_T.x(), telemetry_.grasps[0].p_T.y(), 0.0);
+    m.p2 = Vector3(telemetry_.grasps[1].p_T.x(), telemetry_.grasps[1].p_T.y(), 0.0);
+    const estimation::ComEstimatorResult r = estimator_.update(m, now);
+    if (r.change_detected) {
+      log_.record(now, EventKind::kComChange, "load change detected");
+      if (state_ == BalancerState::kIdle && options_.auto_rebalance) balance_requested_ = true;
+      if (state_ == BalancerState::kEstimating) {  // start the window again on the new load
+        f_com_mean_.clear(), f_e_mean_.clear(), tau_e_mean_.clear(), p_com_mean_.clear();
+        covariance_settled_ = false;
+        trace_checkpoint_ = -1.0;
+        arm_force_mean_[0].clear(), arm_force_mean_[1].clear();
+        state_entered_ = now;
+      }
+    }
+    f_com_mean_.add(m.f1 + m.f2);
+    f_e_mean_.add(telemetry_.f_e);
+    tau_e_mean_.add(telemetry_.tau_e);
+    for (int i = 0; i < 2; ++i) {
+      arm_force_mean_[k(i)].add(Vector3(telemetry_.load[k(i)].force().norm(), 0, 0));
+    }
+  }
+  telemetry_.p_com = estimator_.filter().estimate();
+  telemetry_.com_covariance = estimator_.filter().covariance();
+  telemetry_.moving_arm = -1;
+
+  // --- State machine. ---
+  switch (state_) {
+    case BalancerState::kIdle:
+      stream_holds(-1);
+      if (balance_requested_) {
+        balance_requested_ = false;
+        report_ = BalanceReport{};
+        report_.request_time = now;
+        f_com_mean_.clear(), f_e_mean_.clear(), tau_e_mean_.clear(), p_com_mean_.clear();
+        arm_force_mean_[0].clear(), arm_force_mean_[1].clear();
+        covariance_settled_ = false;
+        trace_checkpoint_ = -1.0;
+        enter(BalancerState::kEstimating, now);
+      }
+      break;
+    case BalancerState::kEstimating: {
+      stream_holds(-1);
+      const double elapsed = now - state_entered_;
+      const Matrix2& P = estimator_.filter().covariance();
+      const Eigen::SelfAdjointEigenSolver<Matrix2> eig(P);
+      const double std_max = std::sqrt(std::max(0.0, eig.eigenvalues().maxCoeff()));
+      if (now - trace_checkpoint_time_ >= 0.25 || trace_checkpoint_ < 0.0) {
+        covariance_settled_ =
+            trace_checkpoint_ > 0.0 && std::abs(P.trace() - trace_checkpoint_) <=
+                                           options_.settled_covariance_change * trace_checkpoint_;
+        trace_checkpoint_ = P.trace();
+        trace_checkpoint_time_ = now;
+      }
+      if (usable && elapsed >= 0.5 * options_.min_estimation_time) {
+        p_com_mean_.add(estimator_.filter().estimate());
+      }
+      if (elapsed >= options_.min_estimation_time &&
+          (std_max <= options_.max_com_std || covariance_settled_) && f_com_mean_.n > 0 &&
+          p_com_mean_.n > 0) {
+        log_.record(now, EventKind::kEstimateReady, "estimate converged", -1, std_max);
+        enter(BalancerState::kPlanning, now);
+      } else if (elapsed > options_.max_estimation_time) {
+        finish(BalanceOutcome::kEstimationFailed, "COM estimate did not converge", now);
+      }
+      break;
+    }
+    case BalancerState::kPlanning:
+      stream_holds(-1);
+      do_planning(now);
+      break;
+    case BalancerState::kChecking:
+      stream_holds(-1);
+      do_checking(now);
+      break;
+    case BalancerState::kExecuting:
+      do_executing(now);
+      break;
+    case BalancerState::kVerifying: {
+      stream_holds(-1);
+      if (now - state_entered_ >= options_.verify_time && f_e_mean_.n > 0) {
+        report_.final_force_error = f_e_mean_.mean().norm();
+        report_.final_torque_error = tau_e_mean_.mean().norm();
+        for (int i = 0; i < 2; ++i)
+          report_.final_arm_force[k(i)] = arm_force_mean_[k(i)].mean().x();
+        log_.record(now, EventKind::kVerified, "measured torque error after the move", -1,
+                    report_.final_torque_error);
+        finish(BalanceOutcome::kBalanced, "executed and verified", now);
+      }
+      break;
+    }
+    case BalancerState::kAborted:
+      break;  // the arms hold (hold() was sent); nothing is written until reset()
+  }
+}
+
+void Balancer::do_planning(Time now) {
+  report_.initial_force_error = f_e_mean_.mean().norm();
+  report_.initial_torque_error = tau_e_mean_.mean().norm();
+  for (int i = 0; i < 2; ++i) report_.initial_arm_force[k(i)] = arm_force_mean_[k(i)].mean().x();
+  PlanRequest request;
+  request.p_com = options_.average_estimate && p_com_mean_.n > 0 ? p_com_mean_.mean()
+                                                                 : estimator_.filter().estimate();
+  request.com_covariance = estimator_.filter().covariance();
+  request.f_com = f_com_mean_.mean();
+  request.grasps = telemetry_.grasps;
+  request.q = {joints_[0].position, joints_[1].position};
+  request.X_BT = tray_pose_.X_BT;
+  report_.p_com = request.p_com;
+  report_.com_covariance = request.com_covariance;
+  report_.start_grasps = request.grasps;
+  const auto wall_start = std::chrono::steady_clock::now();
+  plan_ = planner_.plan(request);
+  report_.plan_time_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall_start)
+          .count();
+  if (plan_ == nullptr || plan_->status != Status::kOk) {
+    log_.record(now, EventKind::kPlanRejected, "planner found no plan");
+    finish(BalanceOutcome::kPlanRejected, "planner found no plan", now);
+    return;
+  }
+  report_.target_grasps = plan_->targets;
+  log_.record(now, EventKind::kPlanReady, "plan computed", -1, report_.plan_time_ms);
+  enter(BalancerState::kChecking, now);
+}
+
+// Everything is checked before anything moves; a failed check means nothing moves.
+void Balancer::do_checking(Time now) {
+  const BalancePlan& plan = *plan_;
+  auto reject = [&](std::string_view why) {
+    log_.record(now, EventKind::kPlanRejected, why);
+    finish(BalanceOutcome::kPlanRejected, why, now);
+  };
+  // The plan must improve the balance enough to be worth moving.
+  const double before = weighted_error(plan.before.force_error, plan.before.torque_error, options_);
+  const double after = weighted_error(plan.after.force_error, plan.after.torque_error, options_);
+  if (!(after < (1.0 - options_.min_relative_improvement) * before)) {
+    log_.record(now, EventKind::kInfo, "already balanced", -1, before);
+    finish(BalanceOutcome::kAlreadyBalanced, "the plan would not improve the balance", now);
+    return;
+  }
+  // Predicted loads along the whole sequence within the limits, with a margin.
+  for (int i = 0; i < 2; ++i) {
+    const ArmLoadLimits& lim = options_.safety.arms[k(i)];
+    if (plan.peak_force[k(i)] > options_.load_margin * lim.max_force) {
+      reject("predicted force along the sequence exceeds an arm's limit");
+      return;
+    }
+    if (plan.peak_torque[k(i)] > options_.load_margin * lim.max_torque) {
+      reject("predicted torque along the sequence exceeds an arm's limit");
+      return;
+    }
+  }
+  if (plan.execution.status != Status::kOk || !motion::verify_one_arm_holds(plan.execution).ok) {
+    reject("execution plan does not keep one arm holding at all times");
+    return;
+  }
+  for (const motion::ExecutionStep& s : plan.execution.steps) {
+    if (s.kind != motion::StepKind::kFollowTrajectory) continue;
+    if (s.motion == nullptr || s.motion->status != Status::kOk ||
+        s.motion->check.status != Status::kOk) {
+      reject("a trajectory failed IK or its limit check");
+      return;
+    }
+    const int arm = static_cast<int>(s.arm);
+    const robot::JointVector q0 = s.motion->trajectory.sample(0.0).q;
+    if ((q0 - joints_[k(arm)].position).cwiseAbs().maxCoeff() > options_.max_start_deviation) {
+      reject("a trajectory does not start where its arm is");
+      return;
+    }
+  }
+  step_ = 0;
+  step_requested_ = false;
+  trajectory_done_ = false;
+  report_.execution_start = now;
+  enter(BalancerState::kExecuting, now);
+}
+
+void Balancer::do_executing(Time now) {
+  const auto& steps = plan_->execution.steps;
+  if (step_ >= steps.size()) {
+    report_.execution_end = now;
+    report_.execution_time = now - report_.execution_start;
+    f_e_mean_.clear(), tau_e_mean_.clear();
+    arm_force_mean_[0].clear(), arm_force_mean_[1].clear();
+    stream_holds(-1);
+    enter(BalancerState::kVerifying, now);
+    return;
+  }
+  const motion::ExecutionStep& s = steps[step_];
+  const int arm = static_cast<int>(s.arm);
+  robot::Gripper& gripper = *cell_.grippers[k(arm)];
+  if (!step_requested_) {
+    step_requested_ = true;
+    step_started_ = now;
+    trajectory_done_ = false;
+    log_.record(now, EventKind::kStepStarted, to_string(s.kind), arm, s.grip_force);
+    if (s.kind == motion::StepKind::kSetGripForce) {
+      const bool to_hold = s.grip_force >= plan_->execution.hold_force;
+      const ReturnType r =
+          to_hold ? gripper.request_grip(s.grip_force) : gripper.request_slide(s.grip_force);
+      if (r != ReturnType::kOk) {
+        abort("gripper refused the force request", arm, s.grip_force, now);
+        return;
+      }
+    }
+  }
+  const double elapsed = now - step_started_;
+  bool done = false;
+  if (s.kind == motion::StepKind::kSetGripForce) {
+    stream_holds(-1);
+    // The request was sent last tick at the earliest: done when the gripper reports it.
+    const robot::GripperState& g = grippers_[k(arm)];
+    done = elapsed > 0.0 && !g.busy && std::abs(g.force - s.grip_force) < 1e-6;
+    if (!done && elapsed > options_.gripper_timeout) {
+      abort("gripper did not reach its force in time", arm, elapsed, now);
+      return;
+    }
+  } else {
+    telemetry_.moving_arm = arm;
+    stream_holds(arm);
+    const motion::JointTrajectory& traj = s.motion->trajectory;
+    const double t_rel = std::min(elapsed, traj.duration());
+    const motion::JointState ref = traj.sample(t_rel);
+    robot::JointCommand cmd;
+    cmd.position = ref.q;
+    cmd.velocity = ref.qd;
+    if (cell_.arms[k(arm)]->write(cmd) != ReturnType::kOk) {
+      abort("arm refused its joint reference", arm, t_rel, now);
+      return;
+    }
+    if (elapsed >= traj.duration()) {
+      if (!trajectory_done_) {
+        trajectory_done_ = true;
+        trajectory_done_at_ = now;
+      }
+      const double err = (joints_[k(arm)].position - ref.q).cwiseAbs().maxCoeff();
+      if (err <= options_.settle_tolerance || now - trajectory_done_at_ >= options_.settle_time) {
+        hold_q_[k(arm)] = ref.q;  // the arm now holds at the trajectory's end
+        done = true;
+      }
+    }
+  }
+  if (done) {
+    log_.record(now, EventKind::kStepFinished, to_string(s.kind), arm, elapsed);
+    ++step_;
+    step_requested_ = false;
+  }
+}
+
+}  // namespace wrench_balancing::pipeline

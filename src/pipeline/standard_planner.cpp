@@ -1,0 +1,166 @@
+#include <wrench_balancing/pipeline/standard_planner.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <exception>
+
+#include <wrench_balancing/model/wrench_model.hpp>
+
+namespace wrench_balancing::pipeline {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+constexpr std::size_t k(int i) { return static_cast<std::size_t>(i); }
+
+}  // namespace
+
+PredictedBalance predict_balance(const Vector2& p1, const Vector2& p2, const Vector3& p_com,
+                                 const Vector3& f_com) {
+  PredictedBalance out;
+  const auto r =
+      model::evaluate(Vector3(p1.x(), p1.y(), 0), Vector3(p2.x(), p2.y(), 0), p_com, f_com);
+  if (r.status != Status::kOk) return out;
+  out.force_error = r.quantities.f_e.norm();
+  out.torque_error = r.quantities.tau_e.norm();
+  out.arm_force = {r.quantities.f1.norm(), r.quantities.f2.norm()};
+  out.arm_torque = {r.quantities.tau1.norm(), r.quantities.tau2.norm()};
+  return out;
+}
+
+StandardPlanner::StandardPlanner(const StandardPlannerConfig& config)
+    : config_(config),
+      dmg_(planning::Dmg::build(config.tray, config.gripper, config.dmg)),
+      yumi_(config.yumi) {
+  if (!config_.regions_set) {
+    config_.regions = optimization::side_regions(config_.tray, config_.gripper, 0.005, 0.0,
+                                                 config_.unreachable_edges);
+    config_.regions_set = true;
+  }
+  config_.in_hand.validate();
+  config_.multistart.validate();
+  config_.solver.validate();
+  objects_.add_objects(config_.known_objects);
+}
+
+std::unique_ptr<BalancePlan> StandardPlanner::plan(const PlanRequest& request) {
+  auto plan = std::make_unique<BalancePlan>();
+  const auto t_start = Clock::now();
+  auto fail = [&](Status status, std::string message) {
+    plan->status = status;
+    plan->message = std::move(message);
+    plan->total_ms = ms_since(t_start);
+    return std::move(plan);
+  };
+  if (!request.p_com.allFinite() || !request.f_com.allFinite() ||
+      !request.X_BT.matrix().allFinite()) {
+    return fail(Status::kInvalidInput, "the request holds a NaN or Inf");
+  }
+  plan->before =
+      predict_balance(request.grasps[0].p_T, request.grasps[1].p_T, request.p_com, request.f_com);
+
+  // 1. Problem 1 (eq. 10), started from the current grasps among the other starts.
+  auto t0 = Clock::now();
+  optimization::BalancingProblem problem;
+  problem.p_com = request.p_com;
+  problem.f_com = request.f_com;
+  problem.weights = config_.weights;
+  problem.region1 = config_.regions.region1;
+  problem.region2 = config_.regions.region2;
+  optimization::MultiStartOptions multistart = config_.multistart;
+  multistart.initial = optimization::GraspPair{request.grasps[0].p_T, request.grasps[1].p_T};
+  try {
+    last_opt_ = optimization::solve_global(problem, multistart, config_.solver);
+  } catch (const std::exception& e) {
+    return fail(Status::kInvalidInput, std::string("optimiser: ") + e.what());
+  }
+  plan->optimize_ms = ms_since(t0);
+  if (last_opt_.wrench.status != Status::kOk) {
+    return fail(Status::kDegenerate, "optimiser: the best grasps coincide");
+  }
+
+  // 2. Algorithm 1 on the DMG.
+  t0 = Clock::now();
+  planning::InHandProblem in_hand;
+  for (int i = 0; i < 2; ++i) {
+    in_hand.start[k(i)] = {request.grasps[k(i)].p_T, request.grasps[k(i)].theta};
+  }
+  in_hand.targets = {last_opt_.p1, last_opt_.p2};
+  in_hand.objects = &objects_;
+  in_hand.p_com = request.p_com;
+  in_hand.f_com = request.f_com;
+  last_in_hand_ = planning::find_in_hand_paths(dmg_, in_hand, config_.in_hand, workspace_);
+  plan->dmg_ms = ms_since(t0);
+  if (last_in_hand_.status != Status::kOk) {
+    return fail(last_in_hand_.status, "Algorithm 1: " + last_in_hand_.message);
+  }
+  for (int i = 0; i < 2; ++i) {
+    plan->paths[k(i)] = last_in_hand_.contact_paths[k(i)];
+    plan->targets[k(i)] =
+        plan->paths[k(i)].empty() ? request.grasps[k(i)] : plan->paths[k(i)].back();
+  }
+  plan->order = {static_cast<int>(last_in_hand_.order[0]),
+                 static_cast<int>(last_in_hand_.order[1])};
+
+  // 3. Motion of each arm (the other arm holds still, so each plans from the current joints).
+  t0 = Clock::now();
+  std::vector<const motion::ArmMotionResult*> order;
+  for (int n = 0; n < 2; ++n) {
+    const int arm = plan->order[k(n)];
+    const planning::ContactPath& path = plan->paths[k(arm)];
+    motion::ArmMotionResult& m = plan->motions[k(arm)];
+    if (path.size() < 2) {  // this arm stays where it is
+      m.status = Status::kOk;
+      m.arm = static_cast<planning::Arm>(arm);
+      m.duration = 0.0;
+      continue;
+    }
+    try {
+      m = motion::plan_sliding_motion(yumi_, static_cast<planning::Arm>(arm), path, request.X_BT,
+                                      config_.tray.thickness, request.q[k(arm)], config_.motion);
+    } catch (const std::exception& e) {
+      return fail(Status::kInvalidInput, std::string("motion: ") + e.what());
+    }
+    if (m.status != Status::kOk) {
+      plan->motion_ms = ms_since(t0);
+      return fail(m.status, "motion of arm " + std::to_string(arm + 1) + ": " + m.message);
+    }
+    order.push_back(&m);
+  }
+  plan->motion_ms = ms_since(t0);
+
+  // Loads at every interpolated configuration of the sequence: the mover along its contacts,
+  // the other arm where it is (before its own move) or where it ended (after).
+  std::array<Vector2, 2> current{request.grasps[0].p_T, request.grasps[1].p_T};
+  plan->peak_force = plan->before.arm_force;
+  plan->peak_torque = plan->before.arm_torque;
+  for (const motion::ArmMotionResult* m : order) {
+    const int arm = static_cast<int>(m->arm);
+    for (const planning::ContactWaypoint& w : m->contacts) {
+      current[k(arm)] = w.p_T;
+      const PredictedBalance b =
+          predict_balance(current[0], current[1], request.p_com, request.f_com);
+      for (int i = 0; i < 2; ++i) {
+        plan->peak_force[k(i)] = std::max(plan->peak_force[k(i)], b.arm_force[k(i)]);
+        plan->peak_torque[k(i)] = std::max(plan->peak_torque[k(i)], b.arm_torque[k(i)]);
+      }
+    }
+  }
+  plan->after = predict_balance(current[0], current[1], request.p_com, request.f_com);
+
+  // 4. Execution plan.
+  try {
+    plan->execution = motion::build_execution_plan(order, config_.gripper, config_.grip);
+  } catch (const std::exception& e) {
+    return fail(Status::kInvalidInput, std::string("execution plan: ") + e.what());
+  }
+  plan->status = Status::kOk;
+  plan->total_ms = ms_since(t_start);
+  return plan;
+}
+
+}  // namespace wrench_balancing::pipeline

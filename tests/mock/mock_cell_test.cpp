@@ -1,0 +1,220 @@
+#include <wrench_balancing/mock/mock_cell.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <wrench_balancing/estimation/ft_preprocessing.hpp>
+
+namespace wrench_balancing::mock {
+namespace {
+
+using robot::ReturnType;
+
+void activate_all(robot::Cell& c) {
+  for (int i = 0; i < 2; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    for (robot::Component* comp :
+         {static_cast<robot::Component*>(c.arms[k]), static_cast<robot::Component*>(c.grippers[k]),
+          static_cast<robot::Component*>(c.sensors[k])}) {
+      ASSERT_EQ(comp->configure(), ReturnType::kOk);
+      ASSERT_EQ(comp->activate(), ReturnType::kOk);
+    }
+  }
+  ASSERT_EQ(c.tray_pose->configure(), ReturnType::kOk);
+  ASSERT_EQ(c.tray_pose->activate(), ReturnType::kOk);
+}
+
+// The preprocessed wrench of arm i, computed from what the Balancer can see.
+Wrench measured_grasp_wrench(MockCell& sim, int i) {
+  robot::Cell c = sim.cell();
+  const auto k = static_cast<std::size_t>(i);
+  robot::WrenchSample sample;
+  EXPECT_EQ(c.sensors[k]->read(sample), ReturnType::kOk);
+  robot::JointState js;
+  EXPECT_EQ(c.arms[k]->read(js), ReturnType::kOk);
+  estimation::RawWrenchSample raw;
+  raw.F_So_S_raw = sample.F_S;
+  raw.X_BS = MockCell::sensor_pose(sim.yumi(), static_cast<planning::Arm>(i), js.position);
+  raw.X_BT = sim.config().X_BT;
+  const auto& w = sim.truth().contacts[k];
+  raw.p_TG = Vector3(w.p_T.x(), w.p_T.y(), 0.0);
+  const auto out = estimation::preprocess_wrench(raw, sim.config().tools[k]);
+  EXPECT_EQ(out.status, Status::kOk);
+  return out.F_G_T;
+}
+
+TEST(MockCell, PaperCellStartsOnItsGraspsWithTheWrenchModelsLoads) {
+  MockCellConfig config = MockCellConfig::paper_cell();
+  config.force_noise = 0.0;
+  config.torque_noise = 0.0;
+  MockCell sim(config);
+  const MockTruth& truth = sim.truth();
+  EXPECT_FALSE(truth.dropped) << truth.failure;
+  // Tray only, symmetric grasps: each arm carries half of 186 g.
+  EXPECT_NEAR(truth.arm_force[0], 0.5 * 0.186 * kStandardGravity, 1e-9);
+  EXPECT_NEAR(truth.arm_force[1], 0.5 * 0.186 * kStandardGravity, 1e-9);
+  // The TCP from FK sits on the grasp (IK tolerance).
+  for (int i = 0; i < 2; ++i) {
+    const RigidTransform X_BG = sim.yumi()
+                                    .chain(static_cast<planning::Arm>(i))
+                                    .tip_pose(sim.joint_positions()[static_cast<std::size_t>(i)]);
+    const Vector3 p_TG = config.X_BT.inverse() * X_BG.translation();
+    EXPECT_LT((p_TG.head<2>() - config.initial_grasps[static_cast<std::size_t>(i)].p_T).norm(),
+              1e-4);
+    EXPECT_NEAR(p_TG.z(), -0.5 * config.tray.thickness, 1e-4);
+  }
+  robot::Cell c = sim.cell();
+  activate_all(c);
+  sim.advance_to(0.01);
+  // Noise-free sensors, preprocessed with the same tool model, give the true grasp wrench.
+  for (int i = 0; i < 2; ++i) {
+    const Wrench w = measured_grasp_wrench(sim, i);
+    const Vector3 f_true = i == 0 ? truth.wrenches.f1 : truth.wrenches.f2;
+    EXPECT_LT((w.force() - f_true).norm(), 1e-3) << "arm " << i;
+  }
+}
+
+TEST(MockCell, ObjectEventsShiftTheLoad) {
+  MockCellConfig config = MockCellConfig::paper_cell();
+  ObjectEvent add;
+  add.t = 0.5;
+  add.object = model::PlacedObject::box("cup", Vector2(0.08, 0.0), 0.05, 0.05, 0.08, 0.1);
+  config.events.push_back(add);
+  ObjectEvent remove;
+  remove.t = 1.0;
+  remove.add = false;
+  remove.name = "cup";
+  config.events.push_back(remove);
+  MockCell sim(config);
+  sim.advance_to(0.6);
+  // COM moved toward arm 2 (at +x): arm 2 now carries more.
+  EXPECT_GT(sim.truth().arm_force[1], sim.truth().arm_force[0]);
+  EXPECT_EQ(sim.truth().objects.size(), 1u);
+  sim.advance_to(1.1);
+  EXPECT_TRUE(sim.truth().objects.empty());
+  EXPECT_NEAR(sim.truth().arm_force[0], sim.truth().arm_force[1], 1e-9);
+}
+
+TEST(MockCell, OverloadDropsTheTray) {
+  MockCellConfig config = MockCellConfig::paper_cell();
+  config.objects.push_back(
+      model::PlacedObject::box("brick", Vector2(0.12, 0.0), 0.05, 0.05, 0.05, 0.4));
+  MockCell sim(config);
+  EXPECT_TRUE(sim.truth().dropped);
+  EXPECT_NE(sim.truth().failure.find("arm 2 overloaded"), std::string::npos) << sim.truth().failure;
+}
+
+TEST(MockCell, MovingAHoldingArmDragsTheTrayAndSlidingWithBothLosesIt) {
+  {
+    MockCell sim(MockCellConfig::paper_cell());
+    robot::Cell c = sim.cell();
+    activate_all(c);
+    robot::JointCommand cmd;
+    cmd.position = sim.joint_positions()[0];
+    cmd.position(0) += 0.1;
+    ASSERT_EQ(c.arms[0]->write(cmd), ReturnType::kOk);
+    sim.advance_to(0.2);
+    EXPECT_TRUE(sim.truth().dropped);
+    EXPECT_NE(sim.truth().failure.find("dragged"), std::string::npos) << sim.truth().failure;
+  }
+  {
+    MockCell sim(MockCellConfig::paper_cell());
+    robot::Cell c = sim.cell();
+    activate_all(c);
+    ASSERT_EQ(c.grippers[0]->request_slide(4.0), ReturnType::kOk);
+    ASSERT_EQ(c.grippers[1]->request_slide(4.0), ReturnType::kOk);
+    sim.advance_to(0.5);
+    EXPECT_TRUE(sim.truth().dropped);
+    EXPECT_NE(sim.truth().failure.find("neither gripper"), std::string::npos);
+  }
+}
+
+TEST(MockCell, GripperRequestsTakeTheirLatency) {
+  MockCell sim(MockCellConfig::paper_cell());
+  robot::Cell c = sim.cell();
+  activate_all(c);
+  ASSERT_EQ(c.grippers[0]->request_slide(4.0), ReturnType::kOk);
+  robot::GripperState g;
+  sim.advance_to(0.1);
+  c.grippers[0]->read(g);
+  EXPECT_TRUE(g.busy);
+  sim.advance_to(0.35);
+  c.grippers[0]->read(g);
+  EXPECT_FALSE(g.busy);
+  EXPECT_EQ(g.mode, robot::GripperMode::kSliding);
+  EXPECT_EQ(c.grippers[0]->request_grip(25.0), ReturnType::kError);  // above 20 N
+  EXPECT_FALSE(sim.truth().dropped) << sim.truth().failure;
+}
+
+TEST(MockCell, ArmsRefuseInvalidReferences) {
+  MockCell sim(MockCellConfig::paper_cell());
+  robot::Cell c = sim.cell();
+  robot::JointCommand cmd;
+  cmd.position = sim.joint_positions()[0];
+  EXPECT_EQ(c.arms[0]->write(cmd), ReturnType::kError);  // not active yet
+  activate_all(c);
+  cmd.position(2) = std::nan("");
+  EXPECT_EQ(c.arms[0]->write(cmd), ReturnType::kError);
+  cmd.position = sim.joint_positions()[0];
+  cmd.position(0) += 0.5;  // a jump
+  EXPECT_EQ(c.arms[0]->write(cmd), ReturnType::kError);
+}
+
+TEST(MockCell, SensorFaultsShowInTheSamples) {
+  MockCellConfig config = MockCellConfig::paper_cell();
+  config.faults.push_back(Fault::on_arm(FaultKind::kSensorNaN, 0.1, 0.2, 0));
+  config.faults.push_back(Fault::on_arm(FaultKind::kSensorDropout, 0.3, 0.4, 1));
+  config.faults.push_back(Fault::on_arm(FaultKind::kSensorFault, 0.5, 0.6, 0));
+  config.faults.push_back(Fault::on_arm(FaultKind::kStaleSensor, 0.7, 0.8, 1));
+  MockCell sim(config);
+  robot::Cell c = sim.cell();
+  activate_all(c);
+  robot::WrenchSample s;
+  sim.advance_to(0.15);
+  c.sensors[0]->read(s);
+  EXPECT_FALSE(s.F_S.all_finite());
+  sim.advance_to(0.35);
+  c.sensors[1]->read(s);
+  EXPECT_EQ(s.status, robot::SampleStatus::kMissing);
+  sim.advance_to(0.55);
+  c.sensors[0]->read(s);
+  EXPECT_EQ(s.status, robot::SampleStatus::kFault);
+  sim.advance_to(0.79);
+  c.sensors[1]->read(s);
+  EXPECT_EQ(s.status, robot::SampleStatus::kOk);
+  EXPECT_LT(s.stamp, 0.701);  // frozen at the fault's start
+}
+
+TEST(MockCell, SameSeedSameTrajectoryBitForBit) {
+  MockCellConfig config = MockCellConfig::paper_cell();
+  config.seed = 42;
+  MockCell a(config), b(config);
+  robot::Cell ca = a.cell(), cb = b.cell();
+  activate_all(ca);
+  activate_all(cb);
+  a.advance_to(0.5);
+  b.advance_to(0.5);
+  robot::WrenchSample sa, sb;
+  ca.sensors[0]->read(sa);
+  cb.sensors[0]->read(sb);
+  EXPECT_EQ(sa.F_S.vector(), sb.F_S.vector());
+  robot::TrayPoseSample pa, pb;
+  ca.tray_pose->read(pa);
+  cb.tray_pose->read(pb);
+  EXPECT_EQ(pa.X_BT.matrix(), pb.X_BT.matrix());
+}
+
+TEST(MockCell, UnreachableInitialGraspIsAClearError) {
+  MockCellConfig config = MockCellConfig::paper_cell();
+  config.X_BT.translation() += Vector3(2.0, 0.0, 0.0);
+  try {
+    MockCell sim(config);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("unreachable"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace wrench_balancing::mock

@@ -1,0 +1,130 @@
+// The Balancer's state machine and safety behaviour on the mock backend, with a planner whose
+// answers the test controls.
+#include <wrench_balancing/pipeline/balancer.hpp>
+
+#include <gtest/gtest.h>
+
+#include <wrench_balancing/mock/mock_cell.hpp>
+
+namespace wrench_balancing::pipeline {
+namespace {
+
+class FakePlanner : public BalancePlanner {
+ public:
+  enum class Answer { kFail, kOverload, kNoImprovement };
+  explicit FakePlanner(Answer a) : answer_(a) {}
+  std::unique_ptr<BalancePlan> plan(const PlanRequest& request) override {
+    ++calls;
+    last_request = request;
+    auto plan = std::make_unique<BalancePlan>();
+    plan->targets = request.grasps;
+    plan->execution.status = Status::kOk;
+    plan->execution.hold_force = 20.0;
+    if (answer_ == Answer::kFail) {
+      plan->status = Status::kNoPath;
+      plan->message = "fake: no path";
+      return plan;
+    }
+    plan->status = Status::kOk;
+    plan->before.torque_error = 0.1;
+    plan->after.torque_error = answer_ == Answer::kNoImprovement ? 0.099 : 0.01;
+    plan->peak_force = {answer_ == Answer::kOverload ? 100.0 : 1.0, 1.0};
+    return plan;
+  }
+  int calls = 0;
+  PlanRequest last_request;
+
+ private:
+  Answer answer_;
+};
+
+struct Rig {
+  explicit Rig(mock::MockCellConfig config, FakePlanner::Answer answer)
+      : sim(config), planner(answer) {
+    BalancerOptions options;
+    options.tools = config.tools;
+    options.tray_thickness = config.tray.thickness;
+    options.min_estimation_time = 0.5;
+    balancer = std::make_unique<Balancer>(sim.cell(), planner, options);
+    EXPECT_EQ(balancer->start(), robot::ReturnType::kOk);
+  }
+  mock::MockCell sim;
+  FakePlanner planner;
+  std::unique_ptr<Balancer> balancer;
+};
+
+mock::MockCellConfig off_centre_cell() {
+  mock::MockCellConfig c = mock::MockCellConfig::paper_cell();
+  c.objects.push_back(model::PlacedObject::box("cup", Vector2(0.05, 0.04), 0.05, 0.05, 0.08, 0.1));
+  return c;
+}
+
+TEST(Balancer, EstimatesThenAsksThePlannerWithTheEstimate) {
+  Rig rig(off_centre_cell(), FakePlanner::Answer::kFail);
+  rig.balancer->request_balance();
+  rig.balancer->run_until(5.0);
+  ASSERT_EQ(rig.planner.calls, 1);
+  // The COM of tray (186 g at 0) + cup (100 g at (0.05, 0.04)).
+  const Vector3 truth = rig.sim.truth().load.p_com;
+  EXPECT_LT((rig.planner.last_request.p_com - truth).norm(), 0.01)
+      << rig.planner.last_request.p_com.transpose() << " vs " << truth.transpose();
+  EXPECT_NEAR(rig.planner.last_request.f_com.z(), -0.286 * kStandardGravity, 0.05);
+  EXPECT_EQ(rig.balancer->report().outcome, BalanceOutcome::kPlanRejected);
+  EXPECT_EQ(rig.balancer->state(), BalancerState::kIdle);
+  EXPECT_EQ(rig.balancer->log().count(EventKind::kStepStarted), 0u);
+}
+
+TEST(Balancer, APlanThatFailsACheckIsNeverExecuted) {
+  for (auto answer : {FakePlanner::Answer::kOverload, FakePlanner::Answer::kNoImprovement}) {
+    Rig rig(off_centre_cell(), answer);
+    const auto q0 = rig.sim.joint_positions();
+    rig.balancer->request_balance();
+    rig.balancer->run_until(5.0);
+    EXPECT_EQ(rig.planner.calls, 1);
+    EXPECT_EQ(rig.balancer->log().count(EventKind::kStepStarted), 0u);
+    EXPECT_EQ(rig.balancer->report().outcome, answer == FakePlanner::Answer::kOverload
+                                                  ? BalanceOutcome::kPlanRejected
+                                                  : BalanceOutcome::kAlreadyBalanced);
+    const auto q1 = rig.sim.joint_positions();
+    EXPECT_LT((q1[0] - q0[0]).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_LT((q1[1] - q0[1]).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_FALSE(rig.sim.truth().dropped);
+  }
+}
+
+TEST(Balancer, PersistentInvalidSensorDataAbortsWithoutPlanning) {
+  mock::MockCellConfig c = off_centre_cell();
+  c.faults.push_back(mock::Fault::on_arm(mock::FaultKind::kSensorNaN, 0.2, 100.0, 1));
+  Rig rig(c, FakePlanner::Answer::kFail);
+  rig.balancer->request_balance();
+  rig.balancer->run_until(3.0);
+  EXPECT_EQ(rig.planner.calls, 0);
+  EXPECT_EQ(rig.balancer->state(), BalancerState::kAborted);
+  EXPECT_EQ(rig.balancer->report().outcome, BalanceOutcome::kAborted);
+  EXPECT_EQ(rig.balancer->report().reason, "non_finite");
+}
+
+TEST(Balancer, ABriefDropoutIsSkippedNotFatal) {
+  mock::MockCellConfig c = off_centre_cell();
+  c.faults.push_back(mock::Fault::on_arm(mock::FaultKind::kSensorDropout, 0.2, 0.3, 0));
+  Rig rig(c, FakePlanner::Answer::kFail);
+  rig.balancer->run_until(1.0);
+  EXPECT_EQ(rig.balancer->state(), BalancerState::kIdle);
+  EXPECT_EQ(rig.balancer->log().count(EventKind::kMeasurementRejected), 1u);
+}
+
+TEST(Balancer, IncompleteCellIsRejected) {
+  mock::MockCell sim(mock::MockCellConfig::paper_cell());
+  robot::Cell cell = sim.cell();
+  cell.sensors[1] = nullptr;
+  FakePlanner planner(FakePlanner::Answer::kFail);
+  try {
+    Balancer b(cell, planner, BalancerOptions{});
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("cell"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace wrench_balancing::pipeline

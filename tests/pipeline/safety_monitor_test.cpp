@@ -1,0 +1,81 @@
+#include <wrench_balancing/pipeline/safety_monitor.hpp>
+
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include <wrench_balancing/pipeline/event_log.hpp>
+
+namespace wrench_balancing::pipeline {
+namespace {
+
+SafetyInputs nominal() {
+  SafetyInputs in;
+  in.now = 10.0;
+  in.load = {Wrench(Vector3(0, 0, -1.0), Vector3(0.05, 0, 0)),
+             Wrench(Vector3(0, 0, -1.2), Vector3(0.05, 0, 0))};
+  in.wrench_stamp = {9.999, 9.998};
+  in.joint_stamp = {9.996, 9.996};
+  in.tray_pose_stamp = 9.9;
+  return in;
+}
+
+TEST(SafetyMonitor, NominalLoadPasses) {
+  const SafetyMonitor monitor;
+  EXPECT_TRUE(monitor.check(nominal()).ok());
+}
+
+TEST(SafetyMonitor, ForceAndTorqueLimitsNameArmValueAndLimit) {
+  const SafetyMonitor monitor;
+  SafetyInputs in = nominal();
+  in.load[1].force() = Vector3(0, 0, -3.0);
+  SafetyVerdict v = monitor.check(in);
+  EXPECT_EQ(v.rule, SafetyRule::kForceLimit);
+  EXPECT_EQ(v.arm, 1);
+  EXPECT_DOUBLE_EQ(v.value, 3.0);
+  EXPECT_NEAR(v.limit, 0.27 * kStandardGravity, 1e-12);
+  in = nominal();
+  in.load[0].torque() = Vector3(0.4, 0, 0);
+  v = monitor.check(in);
+  EXPECT_EQ(v.rule, SafetyRule::kTorqueLimit);
+  EXPECT_EQ(v.arm, 0);
+}
+
+TEST(SafetyMonitor, StaleMissingFaultyAndNonFiniteData) {
+  const SafetyMonitor monitor;
+  SafetyInputs in = nominal();
+  in.wrench_stamp[0] = 9.5;
+  EXPECT_EQ(monitor.check(in).rule, SafetyRule::kStaleWrench);
+  in = nominal();
+  in.wrench_status[1] = robot::SampleStatus::kMissing;
+  EXPECT_EQ(monitor.check(in).rule, SafetyRule::kStaleWrench);
+  in = nominal();
+  in.wrench_status[1] = robot::SampleStatus::kFault;
+  EXPECT_EQ(monitor.check(in).rule, SafetyRule::kSensorFault);
+  in = nominal();
+  in.load[0].torque().x() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(monitor.check(in).rule, SafetyRule::kNonFinite);
+  in = nominal();
+  in.joint_stamp[1] = 9.0;
+  EXPECT_EQ(monitor.check(in).rule, SafetyRule::kStaleJointState);
+  in = nominal();
+  in.tray_pose_valid = false;
+  EXPECT_EQ(monitor.check(in).rule, SafetyRule::kStaleTrayPose);
+  in = nominal();
+  in.tray_pose_stamp = 5.0;
+  EXPECT_EQ(monitor.check(in).rule, SafetyRule::kStaleTrayPose);
+}
+
+TEST(EventLog, RecordsWithoutGrowingAndCountsDrops) {
+  EventLog log(2);
+  log.record(0.0, EventKind::kInfo, "a");
+  log.record(1.0, EventKind::kSafetyStop, "force_limit", 1, 3.0);
+  log.record(2.0, EventKind::kInfo, "dropped");
+  EXPECT_EQ(log.events().size(), 2u);
+  EXPECT_EQ(log.dropped(), 1u);
+  EXPECT_EQ(log.count(EventKind::kSafetyStop), 1u);
+  EXPECT_EQ(log.events()[1].detail, "force_limit");
+}
+
+}  // namespace
+}  // namespace wrench_balancing::pipeline
