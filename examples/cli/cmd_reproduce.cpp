@@ -223,6 +223,20 @@ void run_reproduce(const ReproduceArguments& args) {
       j["mean_execution_time_s"] = r.mean_execution_time;
       j["max_execution_time_s"] = r.max_execution_time;
       j["mean_plan_time_ms"] = r.mean_plan_time_ms;
+      Json outcomes = Json::object();
+      for (const auto& ep : r.episodes) {
+        const std::string o = ep.outcome;
+        outcomes[o] = outcomes.contains(o) ? outcomes[o].get<int>() + 1 : 1;
+      }
+      j["outcomes"] = outcomes;
+      Json reasons = Json::array();
+      for (const auto& ep : r.episodes) {
+        if (ep.requests.empty() || ep.outcome == "balanced") continue;
+        const auto& req = ep.requests.front();
+        reasons.push_back(std::string(req.report.reason) +
+                          (req.plan_message.empty() ? "" : ": " + req.plan_message));
+      }
+      j["not_executed_reasons"] = reasons;
       out.push_back(j);
     }
     print_json(std::cout, out);

@@ -47,7 +47,7 @@ simulation:
   force_noise: 0.02
   torque_noise: 0.002
   events:
-    - {t: 12.0, add: {name: apple, mass: 0.060, height: 0.07, box: {centre: [-0.07, 0.06], size: [0.07, 0.07]}}}
+    - {t: 12.0, add: {name: apple, mass: 0.060, height: 0.07, box: {centre: [0.04, -0.05], size: [0.07, 0.07]}}}
 )";
 
 struct SimulateArguments {

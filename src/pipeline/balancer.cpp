@@ -282,6 +282,8 @@ void Balancer::tick() {
         report_.request_time = now;
         f_com_mean_.clear(), f_e_mean_.clear(), tau_e_mean_.clear(), p_com_mean_.clear();
         arm_force_mean_[0].clear(), arm_force_mean_[1].clear();
+        tray_position_mean_.clear();
+        tray_quaternion_sum_.setZero();
         covariance_settled_ = false;
         trace_checkpoint_ = -1.0;
         enter(BalancerState::kEstimating, now);
@@ -302,6 +304,13 @@ void Balancer::tick() {
       }
       if (usable && elapsed >= 0.5 * options_.min_estimation_time) {
         p_com_mean_.add(estimator_.filter().estimate());
+      }
+      if (usable && tray_pose_.stamp != last_pose_stamp_) {
+        last_pose_stamp_ = tray_pose_.stamp;
+        tray_position_mean_.add(tray_pose_.X_BT.translation());
+        Eigen::Vector4d q = Quaternion(tray_pose_.X_BT.linear()).coeffs();
+        if (tray_quaternion_sum_.dot(q) < 0.0) q = -q;  // same hemisphere
+        tray_quaternion_sum_ += q;
       }
       if (elapsed >= options_.min_estimation_time &&
           (std_max <= options_.max_com_std || covariance_settled_) && f_com_mean_.n > 0 &&
@@ -351,9 +360,22 @@ void Balancer::do_planning(Time now) {
                                                                  : estimator_.filter().estimate();
   request.com_covariance = estimator_.filter().covariance();
   request.f_com = f_com_mean_.mean();
-  request.grasps = telemetry_.grasps;
   request.q = {joints_[0].position, joints_[1].position};
   request.X_BT = tray_pose_.X_BT;
+  if (options_.average_tray_pose && tray_position_mean_.n > 0 && tray_quaternion_sum_.norm() > 0) {
+    Quaternion q;
+    q.coeffs() = tray_quaternion_sum_.normalized();
+    request.X_BT.linear() = q.toRotationMatrix();
+    request.X_BT.translation() = tray_position_mean_.mean();
+  }
+  // The grasps as forward kinematics puts them on the tray at the pose the plan uses.
+  const RigidTransform X_TB = request.X_BT.inverse();
+  for (int i = 0; i < 2; ++i) {
+    const RigidTransform X_TG =
+        X_TB * yumi_.chain(static_cast<planning::Arm>(i)).tip_pose(joints_[k(i)].position);
+    const Vector3 z_G = X_TG.linear().col(2);
+    request.grasps[k(i)] = {X_TG.translation().head<2>(), std::atan2(z_G.y(), z_G.x())};
+  }
   report_.p_com = request.p_com;
   report_.com_covariance = request.com_covariance;
   report_.start_grasps = request.grasps;

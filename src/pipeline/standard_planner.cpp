@@ -69,6 +69,9 @@ std::unique_ptr<BalancePlan> StandardPlanner::plan(const PlanRequest& request) {
   problem.p_com = request.p_com;
   problem.f_com = request.f_com;
   problem.weights = config_.weights;
+  if (problem.weights.beta == 0.0) {
+    problem.weights.beta = config_.redundancy_torque_weight * problem.weights.alpha;
+  }
   problem.region1 = config_.regions.region1;
   problem.region2 = config_.regions.region2;
   optimization::MultiStartOptions multistart = config_.multistart;

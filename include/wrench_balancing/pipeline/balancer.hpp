@@ -114,6 +114,7 @@ struct BalancerOptions {
   double gripper_timeout = 2.0;         ///< a grip request must complete within [s]
   double max_invalid_data_time = 0.25;  ///< invalid sensor data tolerated while static [s]
   double max_start_deviation = 5e-3;    ///< a trajectory must start this close to the arm [rad]
+  bool average_tray_pose = true;         ///< plan with the mean tray pose of the window
   /// A plan must lower the weighted error by at least this fraction, else nothing moves.
   double min_relative_improvement = 0.05;
   /// Weights of the error compared before/after (the cost the user balances for).
@@ -236,6 +237,12 @@ class Balancer {
 
   // Estimation window statistics.
   Mean f_com_mean_, f_e_mean_, tau_e_mean_, p_com_mean_;
+  // Mean tray pose over the estimation window (one entry per new vision sample): the plan's
+  // trajectories must start where the arms are, and a single noisy pose can move the tray by
+  // more than that tolerance.
+  Mean tray_position_mean_;
+  Eigen::Vector4d tray_quaternion_sum_ = Eigen::Vector4d::Zero();
+  robot::Time last_pose_stamp_ = -1.0;
   double trace_checkpoint_ = -1.0;
   robot::Time trace_checkpoint_time_ = 0.0;
   bool covariance_settled_ = false;

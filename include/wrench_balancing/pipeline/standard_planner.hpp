@@ -31,6 +31,11 @@ struct StandardPlannerConfig {
   /// Objects the planner knows about (e.g. seen by the camera): DMG obstacles.
   std::vector<model::PlacedObject> known_objects;
   optimization::BalancingWeights weights;
+  /// With beta = 0 (force balancing only), Problem 1 has a whole family of optimal grasps (any
+  /// pair with the COM halfway along the grasp line). Beyond the paper, ties are broken toward
+  /// a low torque by using beta = this * alpha; 0 keeps the paper's problem exactly. The paper
+  /// notes that its successful force-balancing runs were the ones that also lowered the torque.
+  double redundancy_torque_weight = 0.01;
   /// The grasp regions g_i(p_i) <= 0; default: each grasp on its side, in the graspable band,
   /// without the outline edges in `unreachable_edges`.
   optimization::GraspRegions regions;
