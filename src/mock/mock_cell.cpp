@@ -16,13 +16,6 @@ using robot::Time;
 
 constexpr std::size_t idx(int i) { return static_cast<std::size_t>(i); }
 
-// The wrist sensor's frame S: link 7's axes, origin at the sensor's tool-side face.
-RigidTransform link7_to_sensor(const motion::YumiModelOptions& options) {
-  RigidTransform X = RigidTransform::Identity();
-  X.translate(Vector3(0, 0, options.with_ft_sensor ? options.ft_sensor_length : 0.0));
-  return X;
-}
-
 // A component whose lifecycle is a plain state variable.
 template <typename Base>
 class SimComponent : public Base {
@@ -477,7 +470,7 @@ MockCell::MockCell(const MockCellConfig& config) : impl_(std::make_unique<Impl>(
     s.truth.contacts[idx(i)] = grasp;
   }
   s.X_TB = config.X_BT.inverse();
-  s.X_L7_S = link7_to_sensor(s.yumi.options());
+  s.X_L7_S = motion::YumiModel::link7_to_sensor(s.yumi.options());
   s.X_L7_G = motion::YumiModel::link7_to_tcp(s.yumi.options());
   s.update_kinematics();
   s.apply_events();
@@ -517,7 +510,7 @@ std::array<robot::JointVector, 2> MockCell::joint_positions() const {
 
 RigidTransform MockCell::sensor_pose(const motion::YumiModel& yumi, planning::Arm arm,
                                      const robot::JointVector& q) {
-  return yumi.link7_pose(motion::yumi_side(arm), q) * link7_to_sensor(yumi.options());
+  return yumi.sensor_pose(motion::yumi_side(arm), q);
 }
 
 }  // namespace wrench_balancing::mock

@@ -13,14 +13,6 @@ using robot::Time;
 
 constexpr std::size_t k(int i) { return static_cast<std::size_t>(i); }
 
-// The wrist sensor's frame S: link 7's axes, origin at the sensor's tool-side face (the same
-// frame the mock backend and the YuMi adapter report readings in).
-RigidTransform sensor_pose(const motion::YumiModel& yumi, int arm, const robot::JointVector& q) {
-  RigidTransform X = yumi.link7_pose(motion::yumi_side(static_cast<planning::Arm>(arm)), q);
-  X.translate(Vector3(0, 0, yumi.options().with_ft_sensor ? yumi.options().ft_sensor_length : 0.0));
-  return X;
-}
-
 // The weighted error the plan is judged by (the user's balance objective).
 double weighted_error(double force_error, double torque_error, const BalancerOptions& o) {
   return o.force_weight * force_error + o.torque_weight * torque_error;
@@ -183,7 +175,7 @@ bool Balancer::read_inputs(Time now) {
     telemetry_.grasps[k(i)] = {X_TG.translation().head<2>(), std::atan2(z_G.y(), z_G.x())};
     estimation::RawWrenchSample raw;
     raw.F_So_S_raw = samples_[k(i)].F_S;
-    raw.X_BS = sensor_pose(yumi_, i, joints_[k(i)].position);
+    raw.X_BS = yumi_.sensor_pose(motion::yumi_side(arm), joints_[k(i)].position);
     raw.X_BT = tray_pose_.X_BT;
     raw.p_TG = Vector3(telemetry_.grasps[k(i)].p_T.x(), telemetry_.grasps[k(i)].p_T.y(), 0.0);
     const estimation::PreprocessedWrench pre =

@@ -2,6 +2,7 @@
 // Runs the wrench_balancing binary with arguments and captures exit code, stdout and stderr.
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -33,7 +34,10 @@ inline std::string shell_quote(const std::string& s) {
 
 inline CliRun run_cli(const std::vector<std::string>& args) {
   static int counter = 0;
-  const std::string err_path = ::testing::TempDir() + "wb_cli_stderr_" + std::to_string(++counter);
+  // ctest runs test processes in parallel: the pid keeps their stderr files apart.
+  const std::string err_path = ::testing::TempDir() + "wb_cli_stderr_" +
+                               std::to_string(static_cast<long>(getpid())) + "_" +
+                               std::to_string(++counter);
   std::string command = shell_quote(WRENCH_BALANCING_CLI_PATH);
   for (const auto& a : args) command += " " + shell_quote(a);
   command += " 2>" + shell_quote(err_path);

@@ -89,6 +89,19 @@ class YumiModel {
     return X_B[kYumiJoints - 1];
   }
 
+  /// Link 7 -> the wrist F/T sensor's frame S: link 7's axes, origin at the sensor's tool-side
+  /// face (identity without a sensor). Readings of the mock and the adapter are in this frame.
+  static RigidTransform link7_to_sensor(const YumiModelOptions& options) {
+    RigidTransform X = RigidTransform::Identity();
+    X.translate(Vector3(0, 0, options.with_ft_sensor ? options.ft_sensor_length : 0.0));
+    return X;
+  }
+
+  /// Pose X_BS of the wrist sensor frame S in yumi_body.
+  RigidTransform sensor_pose(YumiSide side, const JointVector& q) const noexcept {
+    return link7_pose(side, q) * link7_to_sensor(options_);
+  }
+
   /// Link 7 -> TCP: mount (7 mm, Rz(pi)), optional F/T sensor before it, TCP offset along z.
   static RigidTransform link7_to_tcp(const YumiModelOptions& options) {
     RigidTransform X = RigidTransform::Identity();

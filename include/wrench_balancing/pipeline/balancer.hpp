@@ -114,7 +114,7 @@ struct BalancerOptions {
   double gripper_timeout = 2.0;         ///< a grip request must complete within [s]
   double max_invalid_data_time = 0.25;  ///< invalid sensor data tolerated while static [s]
   double max_start_deviation = 5e-3;    ///< a trajectory must start this close to the arm [rad]
-  bool average_tray_pose = true;         ///< plan with the mean tray pose of the window
+  bool average_tray_pose = true;        ///< plan with the mean tray pose of the window
   /// A plan must lower the weighted error by at least this fraction, else nothing moves.
   double min_relative_improvement = 0.05;
   /// Weights of the error compared before/after (the cost the user balances for).
