@@ -1,17 +1,22 @@
 // `wrench_balancing plan`: builds the tray's Dexterous Manipulation Graph, takes the target grasps
 // (from --target1/--target2, or by solving Problem 1 for the scenario's load), runs Algorithm 1
 // and prints the plan as one JSON object (tray frame T, SI units). Optionally writes an SVG top
-// view (--svg) and the DMG itself as JSON (--export-dmg).
+// view (--svg) and the DMG itself as JSON (--export-dmg). Unless --no-motion, each arm's path
+// also becomes a YuMi joint trajectory (IK + timing, docs/motion.md): the JSON reports each arm's
+// duration, peak joint speeds and IK status, and --trajectory-csv writes the whole timed move.
 
 #include <chrono>
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <wrench_balancing/core/angles.hpp>
 #include <wrench_balancing/io/dmg_svg.hpp>
+#include <wrench_balancing/motion/execution_plan.hpp>
+#include <wrench_balancing/motion/sliding_motion.hpp>
 #include <wrench_balancing/optimization/balancing_solver.hpp>
 #include <wrench_balancing/planning/dmg.hpp>
 #include <wrench_balancing/planning/in_hand_planner.hpp>
@@ -32,6 +37,9 @@ struct PlanArguments {
   std::string measure = "size";
   double carried_force = 0.0;
   double clearance = 0.0;
+  bool no_motion = false;
+  std::string trajectory_csv;
+  double sample_period = 0.004;  // EGM's 250 Hz
 };
 
 Json point_json(const Vector2& p) { return Json::array({p.x(), p.y()}); }
@@ -97,6 +105,160 @@ Vector2 point_option(const std::vector<double>& v, const std::string& flag) {
   const Vector2 p(v[0], v[1]);
   if (!p.allFinite()) throw UsageError(flag + " contains a NaN or Inf value");
   return p;
+}
+
+/// The joint-space half of a plan: each arm's joints now, its timed slide, the execution plan.
+/// Not copyable: the execution plan's steps point into `motions`.
+struct PlanMotion {
+  PlanMotion() = default;
+  PlanMotion(const PlanMotion&) = delete;
+  PlanMotion& operator=(const PlanMotion&) = delete;
+
+  RigidTransform X_BT = RigidTransform::Identity();
+  std::array<motion::JointVector, 2> q_start{};
+  std::array<motion::ArmMotionResult, 2> motions{};
+  std::array<bool, 2> moves{false, false};  ///< the arm has a path of more than one contact
+  motion::ExecutionPlan execution;          ///< status kOk only when every motion succeeded
+  Status status = Status::kOk;              ///< of the first arm whose motion failed
+  std::string message;                      ///< why there is no execution plan
+  double time_ms = 0.0;
+};
+
+/// Plans the YuMi motions of an Algorithm 1 plan: the arms start on the initial grasps (IK
+/// nearest the middle of the joint ranges, as the mock cell places them), and move one at a time
+/// in plan.order, each from its own start joints (the other arm holds, so the two are
+/// independent).
+/// Fills `out` in place: its execution plan points into its own motions, so it must not move.
+void plan_motions(const scenario::Scenario& sc, const planning::InHandPlan& plan,
+                  const std::array<planning::ContactWaypoint, 2>& start, PlanMotion& out) {
+  const auto t0 = std::chrono::steady_clock::now();
+  out.X_BT = sc.robot.X_BT ? *sc.robot.X_BT : motion::default_tray_pose();
+  const motion::YumiModel yumi;
+  std::vector<const motion::ArmMotionResult*> order;
+  for (int n = 0; n < 2; ++n) {
+    const planning::Arm arm = plan.order[static_cast<std::size_t>(n)];
+    const auto i = static_cast<std::size_t>(arm);
+    const auto& chain = yumi.chain(arm);
+    const motion::JointVector seed = 0.5 * (chain.lower_limits() + chain.upper_limits());
+    const motion::GraspIkResult g =
+        motion::solve_grasp_ik(yumi, arm, start[i], out.X_BT, sc.tray.thickness, seed);
+    motion::ArmMotionResult& m = out.motions[i];
+    m.arm = arm;
+    if (g.status != Status::kOk) {
+      m.status = g.status;
+      m.message = "the initial grasp is not reachable at this tray pose (no IK solution)";
+      continue;
+    }
+    out.q_start[i] = g.q;
+    out.moves[i] = plan.contact_paths[i].size() >= 2;
+    if (!out.moves[i]) {  // this arm stays where it is
+      m.status = Status::kOk;
+      continue;
+    }
+    m = motion::plan_sliding_motion(yumi, arm, plan.contact_paths[i], out.X_BT, sc.tray.thickness,
+                                    g.q);
+    if (m.status == Status::kOk) order.push_back(&m);
+  }
+  for (std::size_t i = 0; i < 2; ++i) {
+    if (out.motions[i].status != Status::kOk && out.message.empty()) {
+      out.status = out.motions[i].status;
+      out.message = "arm " + std::to_string(i + 1) + ": " + out.motions[i].message;
+    }
+  }
+  if (out.message.empty()) out.execution = motion::build_execution_plan(order, sc.gripper);
+  out.time_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+Json arm_motion_json(const PlanMotion& pm, std::size_t i) {
+  const motion::ArmMotionResult& m = pm.motions[i];
+  Json j;
+  j["status"] = std::string(to_string(m.status));
+  if (m.status != Status::kOk) {
+    j["message"] = m.message;
+    if (m.ik_failure != motion::PathIkFailure::kNone) {
+      j["ik_failure"] = std::string(to_string(m.ik_failure));
+    }
+    return j;
+  }
+  j["moves"] = pm.moves[i];
+  j["q_start"] = to_json_array(pm.q_start[i]);
+  if (!pm.moves[i]) return j;
+  j["flip"] = m.flip == motion::GraspFlip::kUp ? "up" : "down";
+  j["duration_s"] = m.duration;
+  j["sliding_length_m"] = m.sliding_length;
+  j["contacts"] = m.contacts.size();
+  j["q_end"] = to_json_array(m.waypoints.back());
+  j["peak_joint_speed_rad_s"] = to_json_array(m.peak_joint_speed);
+  j["peak_speed_fraction_of_limit"] = m.check.max_velocity_ratio;
+  j["peak_acceleration_fraction_of_limit"] = m.check.max_acceleration_ratio;
+  j["peak_sliding_fraction_of_limit"] = m.check.max_sliding_ratio;
+  j["min_joint_limit_margin_rad"] = m.check.min_position_margin;
+  j["samples_checked"] = m.check.samples;
+  j["ik"] = {{"status", "ok"},
+             {"solves", m.ik_stats.solves},
+             {"iterations", m.ik_stats.iterations},
+             {"jump_retries", m.ik_stats.jump_retries},
+             {"max_jump_rad", m.ik_stats.max_jump},
+             {"max_position_error_m", m.ik_stats.max_position_error},
+             {"max_rotation_error_rad", m.ik_stats.max_rotation_error}};
+  return j;
+}
+
+/// The whole move as a 2-arm joint reference stream: one row every `period` seconds from 0 to
+/// the execution plan's end (plus the final instant). Before its follow step an arm is at its
+/// start joints, after it at the trajectory's end; grip forces are the commanded targets.
+void write_trajectory_csv(const std::string& file_name, const PlanMotion& pm, double period) {
+  std::ofstream file(file_name);
+  if (!file) throw UsageError("--trajectory-csv: cannot write '" + file_name + "'");
+  file << "t_s,moving_arm,grip_force_1_n,grip_force_2_n";
+  for (const char* what : {"q", "qd"}) {
+    for (int arm = 1; arm <= 2; ++arm) {
+      for (int j = 1; j <= static_cast<int>(motion::JointVector::RowsAtCompileTime); ++j) {
+        file << ",arm" << arm << "_" << what << j << (what[1] == 'd' ? "_rad_s" : "_rad");
+      }
+    }
+  }
+  file << ",sliding_speed_m_s\n";
+  file.precision(9);
+  const motion::ExecutionPlan& plan = pm.execution;
+  const auto n = static_cast<std::size_t>(std::floor(plan.duration / period));
+  for (std::size_t k = 0; k <= n + 1; ++k) {
+    const double t = k <= n ? static_cast<double>(k) * period : plan.duration;
+    if (k == n + 1 && t <= static_cast<double>(n) * period) break;  // the end is on the grid
+    int moving = 0;
+    std::array<double, 2> force{plan.hold_force, plan.hold_force};
+    std::array<motion::JointState, 2> state;
+    double sliding_speed = 0.0;
+    for (std::size_t i = 0; i < 2; ++i) {
+      state[i].q = pm.q_start[i];
+      for (const motion::ExecutionStep& s : plan.steps) {
+        if (static_cast<std::size_t>(s.arm) != i || t < s.start_time) continue;
+        if (s.kind == motion::StepKind::kSetGripForce) {
+          force[i] = s.grip_force;
+        } else {
+          state[i] = s.motion->trajectory.sample(t - s.start_time);
+          if (t > s.start_time + s.duration) {
+            state[i].qd.setZero();
+            state[i].sliding_speed = 0.0;
+          } else {
+            moving = static_cast<int>(i) + 1;
+            sliding_speed = state[i].sliding_speed;
+          }
+        }
+      }
+    }
+    file << t << "," << moving << "," << force[0] << "," << force[1];
+    for (int d = 0; d < 2; ++d) {
+      for (std::size_t i = 0; i < 2; ++i) {
+        const motion::JointVector& v = d == 0 ? state[i].q : state[i].qd;
+        for (int j = 0; j < static_cast<int>(motion::JointVector::RowsAtCompileTime); ++j)
+          file << "," << v[j];
+      }
+    }
+    file << "," << sliding_speed << "\n";
+  }
+  if (!file) throw UsageError("--trajectory-csv: writing '" + file_name + "' failed");
 }
 
 void run_plan(const PlanArguments& args) {
@@ -209,6 +371,29 @@ void run_plan(const PlanArguments& args) {
     }
     out["grippers"] = std::move(grippers);
   }
+  // Joint trajectories (issue 6): each arm's slide on the YuMi, then the execution plan.
+  std::optional<PlanMotion> motions;
+  if (plan.status == Status::kOk && !args.no_motion) {
+    const std::array<planning::ContactWaypoint, 2> start{
+        planning::ContactWaypoint{problem.start[0].p, problem.start[0].theta},
+        planning::ContactWaypoint{problem.start[1].p, problem.start[1].theta}};
+    plan_motions(sc, plan, start, motions.emplace());
+    for (std::size_t i = 0; i < 2; ++i) {
+      out["grippers"][i]["motion"] = arm_motion_json(*motions, i);
+    }
+    Json m;
+    m["status"] = std::string(to_string(motions->status));
+    if (!motions->message.empty()) m["message"] = motions->message;
+    m["tray_pose"] = {{"source", sc.robot.X_BT ? "scenario" : "default"},
+                      {"xyz", to_json_array(Vector3(motions->X_BT.translation()))}};
+    if (motions->message.empty()) {
+      m["execution_time_s"] = motions->execution.duration;
+      m["steps"] = motions->execution.steps.size();
+      m["one_arm_holds_throughout"] = motion::verify_one_arm_holds(motions->execution).ok;
+    }
+    m["time_ms"] = motions->time_ms;
+    out["motion"] = std::move(m);
+  }
   Json candidates = Json::array();
   for (const planning::InHandCandidate& c : plan.candidates) {
     Json legs = Json::array();
@@ -242,6 +427,18 @@ void run_plan(const PlanArguments& args) {
   out["time_ms"] = {{"dmg_build", std::chrono::duration<double, std::milli>(t1 - t0).count()},
                     {"algorithm_1", std::chrono::duration<double, std::milli>(t3 - t2).count()}};
 
+  if (!args.trajectory_csv.empty()) {
+    if (!motions) {
+      throw UsageError("--trajectory-csv: no trajectory to write (" +
+                       std::string(plan.status != Status::kOk ? "no plan: " + plan.message
+                                                              : "--no-motion was given") +
+                       ")");
+    }
+    if (!motions->message.empty()) {
+      throw UsageError("--trajectory-csv: no trajectory to write (" + motions->message + ")");
+    }
+    write_trajectory_csv(args.trajectory_csv, *motions, args.sample_period);
+  }
   if (!args.export_dmg.empty()) {
     std::ofstream file(args.export_dmg);
     if (!file) throw UsageError("--export-dmg: cannot write '" + args.export_dmg + "'");
@@ -283,6 +480,14 @@ void setup_plan(CLI::App& app) {
                  "grow the holding gripper's footprint by this [m]")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  app.add_flag("--no-motion", args->no_motion,
+               "skip the YuMi joint trajectories (IK and timing) of the plan");
+  app.add_option("--trajectory-csv", args->trajectory_csv,
+                 "write both arms' joint references over the whole move to this CSV file");
+  app.add_option("--sample-period", args->sample_period,
+                 "row spacing of --trajectory-csv [s] (default: EGM's 4 ms)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   app.callback([args] { run_plan(*args); });
 }
 

@@ -2,14 +2,14 @@
 # d_min = 0.15 m; each grasp stays on its initial side of the tray (preset "sides").
 version: 1
 name: paper_force_balancing
-description: Balance the forces of a 0.3 kg box placed off-centre on the paper's tray.
+description: Balance the forces of a 0.2 kg box placed off-centre on the paper's tray.
 tray:
   size: [0.30, 0.20]      # 300 x 200 mm aluminium plate
   thickness: 0.002
   mass: 0.186
 objects:
   - name: box
-    mass: 0.3
+    mass: 0.2               # heavier boxes overload arm 2 before anything moves
     height: 0.05
     box: {centre: [0.06, 0.04], size: [0.06, 0.06], yaw_deg: 0}
 balancing:
@@ -18,7 +18,7 @@ balancing:
   gamma: 1000
   d_min: 0.15
   penalty: smooth
-  regions: {preset: sides}
+  regions: {preset: sides, exclude_edges: [0]}   # the YuMi cannot reach the far -y edge
 grasps:
   initial:
     - {p: [-0.13, 0.0], theta_deg: 0}     # grasp 1: right arm, the tray's -x side

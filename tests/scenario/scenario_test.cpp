@@ -73,7 +73,8 @@ objects:
   EXPECT_NEAR(load.mass, m, 1e-15);
   EXPECT_NEAR(load.p_com.x(), (0.2 * 0.1 + 0.4 * -0.09) / m, 1e-12);
   EXPECT_NEAR(load.p_com.y(), (0.2 * 0.05 + 0.4 * 0.01 + 0.2 * -0.05) / m, 1e-12);
-  EXPECT_EQ(s.balancing.regions.preset, "rectangles");  // defaults: the paper's setup
+  // Default: each grasp on its side, where the fingers can pinch (the planner needs DMG nodes).
+  EXPECT_EQ(s.balancing.regions.preset, "sides");
   EXPECT_DOUBLE_EQ(s.balancing.weights.gamma, 1000.0);
 }
 

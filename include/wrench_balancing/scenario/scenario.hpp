@@ -55,9 +55,11 @@ struct LoadSection {
 
 /// `balancing.regions:` where the grasps may go.
 struct RegionsSection {
-  /// "rectangles" (Fig. 3), "sides" (each grasp on its side, in the edge band), "edge_band"
-  /// (the whole band for both grasps), or "custom" (region1 / region2 given as convex pieces).
-  std::string preset = "rectangles";
+  /// "sides" (default: each grasp on its side, in the edge band the fingers can pinch),
+  /// "rectangles" (Fig. 3's regions, which include points no gripper can pinch: fine for the
+  /// optimiser alone, not for planning), "edge_band" (the whole band for both grasps), or
+  /// "custom" (region1 / region2 given as convex pieces).
+  std::string preset = "sides";
   std::vector<model::Polygon2> region1;  ///< convex pieces of grasp 1's region (custom) [m]
   std::vector<model::Polygon2> region2;  ///< convex pieces of grasp 2's region (custom) [m]
   double rectangle_depth = 0.0;          ///< rectangles: depth from each short end; 0 = a third [m]

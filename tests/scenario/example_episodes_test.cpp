@@ -1,0 +1,35 @@
+// Every example scenario is a runnable episode: `wrench_balancing simulate --scenario FILE`
+// must not drop the tray (the initial load is within both arms' payloads) and must end balanced
+// with a lower torque error than it started with.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include <wrench_balancing/pipeline/episode.hpp>
+#include <wrench_balancing/scenario/scenario.hpp>
+
+namespace wrench_balancing::pipeline {
+namespace {
+
+const std::string kExamples = std::string(WRENCH_BALANCING_SOURCE_DIR) + "/examples/scenarios/";
+
+TEST(ExampleScenarios, EachOneRunsThroughTheWholeLoopOnTheMock) {
+  for (const char* name :
+       {"paper_force_balancing.yaml", "paper_torque_balancing.yaml", "paper_both.yaml"}) {
+    SCOPED_TRACE(name);
+    const scenario::Scenario s = scenario::load_scenario_file(kExamples + name);
+    EpisodeOptions options;
+    options.stop_when_done = true;
+    const EpisodeResult ep = run_episode(s, options);
+    ASSERT_FALSE(ep.dropped) << ep.final_truth.failure;
+    ASSERT_FALSE(ep.requests.empty()) << ep.outcome;
+    const BalanceOutcome outcome = ep.requests.front().report.outcome;
+    EXPECT_TRUE(outcome == BalanceOutcome::kBalanced || outcome == BalanceOutcome::kAlreadyBalanced)
+        << ep.outcome << ": " << ep.requests.front().report.reason << " "
+        << ep.requests.front().plan_message;
+    EXPECT_LE(ep.final_truth.wrenches.tau_e.norm(), ep.initial_truth.wrenches.tau_e.norm() + 1e-3);
+  }
+}
+
+}  // namespace
+}  // namespace wrench_balancing::pipeline
