@@ -244,7 +244,12 @@ void Balancer::tick() {
     const estimation::ComEstimatorResult r = estimator_.update(m, now);
     if (r.change_detected) {
       log_.record(now, EventKind::kComChange, "load change detected");
-      if (state_ == BalancerState::kIdle && options_.auto_rebalance) balance_requested_ = true;
+      // A change while a request is open (e.g. an object put down during the move, seen once
+      // the arms are still again) makes that request's result stale: balance again after it.
+      if (options_.auto_rebalance && state_ != BalancerState::kEstimating) {
+        balance_requested_ = true;
+      }
+      if (state_ == BalancerState::kVerifying) load_changed_while_verifying_ = true;
       if (state_ == BalancerState::kEstimating) {  // start the window again on the new load
         f_com_mean_.clear(), f_e_mean_.clear(), tau_e_mean_.clear(), p_com_mean_.clear();
         covariance_settled_ = false;
@@ -270,6 +275,7 @@ void Balancer::tick() {
       stream_holds(-1);
       if (balance_requested_) {
         balance_requested_ = false;
+        load_changed_while_verifying_ = false;
         report_ = BalanceReport{};
         report_.request_time = now;
         f_com_mean_.clear(), f_e_mean_.clear(), tau_e_mean_.clear(), p_com_mean_.clear();
@@ -334,7 +340,20 @@ void Balancer::tick() {
           report_.final_arm_force[k(i)] = arm_force_mean_[k(i)].mean().x();
         log_.record(now, EventKind::kVerified, "measured torque error after the move", -1,
                     report_.final_torque_error);
-        finish(BalanceOutcome::kBalanced, "executed and verified", now);
+        // The weight |f1 + f2| does not depend on the grasps: if it differs from the one the
+        // plan was made for, an object was put down or taken away during the move, faster than
+        // the change detector (which needs a window of samples) can tell.
+        const double weight_change = std::abs(f_com_mean_.mean().norm() - planned_weight_);
+        if (weight_change > options_.verify_weight_tolerance) {
+          log_.record(now, EventKind::kComChange, "the load's weight changed during the move", -1,
+                      weight_change);
+          load_changed_while_verifying_ = true;
+          if (options_.auto_rebalance) balance_requested_ = true;
+        }
+        finish(BalanceOutcome::kBalanced,
+               load_changed_while_verifying_ ? "executed; the load changed during the move"
+                                             : "executed and verified",
+               now);
       }
       break;
     }
@@ -443,7 +462,8 @@ void Balancer::do_executing(Time now) {
   if (step_ >= steps.size()) {
     report_.execution_end = now;
     report_.execution_time = now - report_.execution_start;
-    f_e_mean_.clear(), tau_e_mean_.clear();
+    planned_weight_ = f_com_mean_.mean().norm();
+    f_com_mean_.clear(), f_e_mean_.clear(), tau_e_mean_.clear();
     arm_force_mean_[0].clear(), arm_force_mean_[1].clear();
     stream_holds(-1);
     enter(BalancerState::kVerifying, now);

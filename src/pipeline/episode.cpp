@@ -81,10 +81,15 @@ BalancerOptions balancer_options_from(const scenario::Scenario& s,
 }
 
 EpisodeResult run_episode(const scenario::Scenario& s, const EpisodeOptions& options) {
+  StandardPlanner planner(planner_config_from(s));
+  return run_episode(s, planner, options);
+}
+
+EpisodeResult run_episode(const scenario::Scenario& s, BalancePlanner& planner,
+                          const EpisodeOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   const mock::MockCellConfig cell_config = mock_config_from(s);
   mock::MockCell sim(cell_config);
-  StandardPlanner planner(planner_config_from(s));
   Balancer balancer(sim.cell(), planner, balancer_options_from(s, cell_config));
   EpisodeResult result;
   result.initial_truth = sim.truth();

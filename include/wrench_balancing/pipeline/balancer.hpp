@@ -108,7 +108,11 @@ struct BalancerOptions {
   /// window: a smoothing that matters with the paper's large process noise, and is harmless
   /// with a small one.
   bool average_estimate = true;
-  double verify_time = 0.5;             ///< averaging window after execution [s]
+  double verify_time = 0.5;  ///< averaging window after execution [s]
+  /// After the move, a measured weight |f1 + f2| further than this from the one planned for
+  /// means the load changed during the move (re-balance when auto_rebalance) [N]; 0.1 N is
+  /// 10 g, well above the F/T noise averaged over verify_time.
+  double verify_weight_tolerance = 0.1;
   double settle_time = 0.2;             ///< after a trajectory, wait for tracking at most [s]
   double settle_tolerance = 2e-3;       ///< tracking error that counts as settled [rad]
   double gripper_timeout = 2.0;         ///< a grip request must complete within [s]
@@ -220,6 +224,8 @@ class Balancer {
   BalancerState state_ = BalancerState::kIdle;
   robot::Time state_entered_ = 0.0;
   bool balance_requested_ = false;
+  bool load_changed_while_verifying_ = false;  ///< the verified errors belong to a new load
+  double planned_weight_ = 0.0;                ///< |f_com| the executed plan was made for [N]
   BalancerTelemetry telemetry_;
   BalanceReport report_;
   int completed_requests_ = 0;

@@ -73,7 +73,14 @@ struct EpisodeResult {
   std::string outcome;
 };
 
-/// Runs one episode. Throws std::invalid_argument for an invalid scenario.
+/// Runs one episode with a StandardPlanner configured from the scenario (planner_config_from).
+/// Throws std::invalid_argument for an invalid scenario.
 EpisodeResult run_episode(const scenario::Scenario& s, const EpisodeOptions& options = {});
+
+/// Runs one episode with the caller's planner: a series of episodes on the same tray and gripper
+/// can share one StandardPlanner (its DMG is built once), or a custom BalancePlanner can be
+/// tried on the mock. The planner must describe the scenario's tray and gripper.
+EpisodeResult run_episode(const scenario::Scenario& s, BalancePlanner& planner,
+                          const EpisodeOptions& options = {});
 
 }  // namespace wrench_balancing::pipeline
