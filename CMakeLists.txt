@@ -52,6 +52,54 @@ target_compile_definitions(wrench_balancing PRIVATE
   WRENCH_BALANCING_VERSION_STRING="${PROJECT_VERSION}")
 
 # ---------------------------------------------------------------------------------------------
+# wrench_balancing::yumi — optional adapter for the real ABB YuMi: EGM joint streaming (UDP +
+# protobuf), Robot Web Services (libcurl), SmartGripper over RWS, OptoForce F/T sensors (UDP).
+# Its headers do not include protobuf or curl (pimpl), so consumers need neither.
+option(WRENCH_BALANCING_BUILD_YUMI "Build the ABB YuMi adapter (needs protobuf and libcurl)"
+       ${WRENCH_BALANCING_YUMI_DEPENDENCIES_FOUND})
+if(WRENCH_BALANCING_BUILD_YUMI AND NOT WRENCH_BALANCING_YUMI_DEPENDENCIES_FOUND)
+  message(FATAL_ERROR "WRENCH_BALANCING_BUILD_YUMI is ON but these are missing: "
+                      "${WRENCH_BALANCING_YUMI_MISSING}")
+elseif(NOT WRENCH_BALANCING_BUILD_YUMI AND NOT WRENCH_BALANCING_YUMI_DEPENDENCIES_FOUND)
+  message(STATUS "wrench_balancing: the YuMi adapter is not built; missing: "
+                 "${WRENCH_BALANCING_YUMI_MISSING}")
+endif()
+if(WRENCH_BALANCING_BUILD_YUMI)
+  # Generated EGM messages: an OBJECT library compiled without our warnings (protoc's output
+  # does not pass -Wconversion/-Werror), folded into wrench_balancing_yumi.
+  add_library(wrench_balancing_yumi_proto OBJECT "${CMAKE_CURRENT_SOURCE_DIR}/src/yumi/egm.proto")
+  file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/generated/yumi")
+  protobuf_generate(TARGET wrench_balancing_yumi_proto LANGUAGE cpp APPEND_PATH
+    PROTOC_OUT_DIR "${CMAKE_CURRENT_BINARY_DIR}/generated/yumi")
+  target_include_directories(wrench_balancing_yumi_proto PUBLIC
+    "${CMAKE_CURRENT_BINARY_DIR}/generated/yumi")
+  target_link_libraries(wrench_balancing_yumi_proto PUBLIC protobuf::libprotobuf)
+  set_target_properties(wrench_balancing_yumi_proto PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  if(WRENCH_BALANCING_SANITIZE AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(wrench_balancing_yumi_proto PRIVATE
+      -fsanitize=address,undefined -fno-omit-frame-pointer)
+  endif()
+
+  file(GLOB WRENCH_BALANCING_YUMI_SOURCES CONFIGURE_DEPENDS
+    "${CMAKE_CURRENT_SOURCE_DIR}/src/yumi/*.cpp")
+  add_library(wrench_balancing_yumi ${WRENCH_BALANCING_YUMI_SOURCES}
+    $<TARGET_OBJECTS:wrench_balancing_yumi_proto>)
+  add_library(wrench_balancing::yumi ALIAS wrench_balancing_yumi)
+  add_dependencies(wrench_balancing_yumi wrench_balancing_yumi_proto)
+  set_target_properties(wrench_balancing_yumi PROPERTIES
+    EXPORT_NAME yumi
+    POSITION_INDEPENDENT_CODE ON
+    VERSION ${PROJECT_VERSION}
+    SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+  target_include_directories(wrench_balancing_yumi PRIVATE
+    "$<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated/yumi>")
+  target_link_libraries(wrench_balancing_yumi
+    PUBLIC wrench_balancing::wrench_balancing
+    PRIVATE protobuf::libprotobuf CURL::libcurl Threads::Threads)
+  wrench_balancing_use_warnings(wrench_balancing_yumi)
+endif()
+
+# ---------------------------------------------------------------------------------------------
 if(WRENCH_BALANCING_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()

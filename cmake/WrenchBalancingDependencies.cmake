@@ -28,3 +28,28 @@ endif()
 
 # yaml-cpp: scenario files (private to the compiled library).
 find_package(yaml-cpp 0.6 REQUIRED)
+
+# Optional: the ABB YuMi adapter (wrench_balancing::yumi) needs protobuf with protoc (EGM
+# messages) and libcurl (Robot Web Services). Debian 12: libprotobuf-dev protobuf-compiler
+# libcurl4-openssl-dev. WRENCH_BALANCING_YUMI_MISSING lists what was not found.
+find_package(Threads QUIET)
+find_package(Protobuf QUIET)
+find_package(CURL QUIET)
+set(WRENCH_BALANCING_YUMI_MISSING "")
+if(NOT Protobuf_FOUND OR NOT TARGET protobuf::libprotobuf)
+  list(APPEND WRENCH_BALANCING_YUMI_MISSING "protobuf (libprotobuf-dev)")
+endif()
+if(NOT Protobuf_PROTOC_EXECUTABLE)
+  list(APPEND WRENCH_BALANCING_YUMI_MISSING "protoc (protobuf-compiler)")
+endif()
+if(NOT CURL_FOUND OR NOT TARGET CURL::libcurl)
+  list(APPEND WRENCH_BALANCING_YUMI_MISSING "libcurl (libcurl4-openssl-dev)")
+endif()
+if(NOT Threads_FOUND)
+  list(APPEND WRENCH_BALANCING_YUMI_MISSING "threads")
+endif()
+if(WRENCH_BALANCING_YUMI_MISSING)
+  set(WRENCH_BALANCING_YUMI_DEPENDENCIES_FOUND OFF)
+else()
+  set(WRENCH_BALANCING_YUMI_DEPENDENCIES_FOUND ON)
+endif()

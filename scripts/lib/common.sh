@@ -8,8 +8,11 @@ wb_fail() { printf '\nerror: %s\n' "$*" >&2; exit 1; }
 # The Debian packages the library and its tool need (see README, "Dependencies").
 WB_BUILD_PACKAGES=(cmake g++ make libeigen3-dev libnlopt-cxx-dev libnlopt-dev libyaml-cpp-dev
                    libcli11-dev nlohmann-json3-dev)
-# Added for the tests and benchmarks.
-WB_TEST_PACKAGES=(libgtest-dev libgmock-dev libbenchmark-dev)
+# Added for the tests and benchmarks, which also build and test the optional YuMi adapter
+# (protobuf + protoc for EGM, libcurl for RWS; cpp-httplib, OpenSSL's MD5 and pkg-config for its
+# fake RWS server).
+WB_TEST_PACKAGES=(libgtest-dev libgmock-dev libbenchmark-dev libprotobuf-dev protobuf-compiler
+                  libcurl4-openssl-dev libcpp-httplib-dev libssl-dev pkg-config)
 
 wb_missing_packages() {
   local pkg

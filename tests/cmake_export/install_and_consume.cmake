@@ -17,4 +17,7 @@ run_step(${CMAKE_COMMAND} -S "${CONSUMER_SOURCE_DIR}" -B "${WORK_DIR}/consumer"
          "-DCMAKE_EXE_LINKER_FLAGS=${CONSUMER_CXX_FLAGS}")
 run_step(${CMAKE_COMMAND} --build "${WORK_DIR}/consumer")
 run_step("${WORK_DIR}/consumer/consumer")
+if(EXISTS "${WORK_DIR}/consumer/consumer_yumi")
+  run_step("${WORK_DIR}/consumer/consumer_yumi")
+endif()
 message(STATUS "installed package consumed successfully from ${prefix}")

@@ -1,5 +1,10 @@
 cmake_minimum_required(VERSION 3.21)
 project(wrench_balancing_consumer LANGUAGES CXX)
-find_package(wrench_balancing 0.1 REQUIRED)
+find_package(wrench_balancing 0.1 REQUIRED OPTIONAL_COMPONENTS yumi)
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE wrench_balancing::wrench_balancing)
+# The YuMi adapter is an optional component: consumed only when it was built and installed.
+if(wrench_balancing_yumi_FOUND)
+  add_executable(consumer_yumi main_yumi.cpp)
+  target_link_libraries(consumer_yumi PRIVATE wrench_balancing::yumi)
+endif()

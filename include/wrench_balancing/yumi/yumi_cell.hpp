@@ -1,0 +1,91 @@
+#pragma once
+/// @file
+/// The real cell: two EGM arms, two SmartGrippers over RWS, two OptoForce wrist sensors and a
+/// steady clock, with the RWS session sequence that starts and stops EGM. cell() hands the
+/// Balancer its robot::Cell; the tray pose source (camera) stays the user's and is set on the
+/// returned struct:
+///
+///     yumi::YumiCell yumi(yumi::YumiCellConfig::defaults());
+///     if (!yumi.activate().ok) { ... yumi.last_error() ... }
+///     robot::Cell cell = yumi.cell();
+///     cell.tray_pose = &my_camera;  // the user's robot::TrayPoseSource
+///     pipeline::Balancer balancer(cell, ...);
+///
+/// Index 0 is the paper's arm 1 = the RIGHT arm (EGM port 6512, task T_ROB_R), index 1 the LEFT
+/// arm (port 6511, T_ROB_L), as robot/interfaces.hpp says.
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <wrench_balancing/robot/interfaces.hpp>
+#include <wrench_balancing/yumi/egm_arm.hpp>
+#include <wrench_balancing/yumi/optoforce_sensor.hpp>
+#include <wrench_balancing/yumi/rws_client.hpp>
+#include <wrench_balancing/yumi/steady_clock.hpp>
+#include <wrench_balancing/yumi/yumi_gripper.hpp>
+
+namespace wrench_balancing::yumi {
+
+struct YumiCellConfig {
+  /// Right arm at index 0 (6512, T_ROB_R, sensor 192.168.1.1), left at 1 (6511, T_ROB_L,
+  /// sensor 192.168.1.2: set each sensor's address to the cell's), RWS at 192.168.125.1:80.
+  YumiCellConfig();
+
+  RwsConfig rws;  ///< session control (each gripper has its own copy in grippers[i].rws)
+  std::array<EgmArmConfig, 2> arms;
+  std::array<YumiGripperConfig, 2> grippers;
+  std::array<OptoForceConfig, 2> sensors;
+  bool require_auto = true;  ///< activate() fails unless the opmode is AUTO
+  bool motors_on = true;     ///< activate() switches the motors on
+  bool start_rapid = false;  ///< activate() resets the program pointer and starts RAPID
+  std::vector<std::string> egm_start_signals{"EGM_START_JOINT"};  ///< pulsed by activate()
+  std::vector<std::string> egm_stop_signals{"EGM_STOP"};          ///< pulsed by deactivate()
+  bool motors_off_on_deactivate = false;
+
+  /// The same as YumiCellConfig().
+  static YumiCellConfig defaults() { return YumiCellConfig(); }
+  /// Copies `rws` into the session and both grippers.
+  void set_rws(const RwsConfig& rws_config);
+};
+
+/// Result of a cell-level step.
+struct CellResult {
+  bool ok = false;
+  std::string message;  ///< what failed, "" when ok
+};
+
+/// Owns the components of the real cell.
+class YumiCell {
+ public:
+  /// Throws std::invalid_argument for a bad configuration field (from the components).
+  explicit YumiCell(YumiCellConfig config);
+  ~YumiCell();
+  YumiCell(const YumiCell&) = delete;
+  YumiCell& operator=(const YumiCell&) = delete;
+
+  /// Opens every socket and RWS client (components: unconfigured -> inactive).
+  CellResult configure();
+  /// configure() if needed; checks opmode AUTO, motors on, optionally starts RAPID, pulses the
+  /// EGM start signals, then activates arms (waiting for EGM packets), sensors and grippers.
+  CellResult activate();
+  /// Holds both arms, pulses the EGM stop signals, deactivates every component.
+  CellResult deactivate();
+
+  /// Non-owning interfaces for the Balancer; tray_pose is nullptr (the user's to set).
+  robot::Cell cell();
+
+  EgmArm& arm(int i);
+  YumiGripper& gripper(int i);
+  OptoForceSensor& sensor(int i);
+  SteadyClock& clock() noexcept;
+  RwsClient& rws();
+  const YumiCellConfig& config() const noexcept;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace wrench_balancing::yumi

@@ -1,0 +1,84 @@
+#pragma once
+/// @file
+/// The YuMi SmartGripper driven over Robot Web Services. request_grip() / request_slide()
+/// return at once (noexcept, no allocation: the request goes into a one-slot mailbox, a newer
+/// request replacing one not yet started); a worker thread carries it out over RWS:
+///   1. write the force [N] to the RAPID symbol <task>/<module>/<force_symbol>,
+///   2. clear <done_signal> (when configured),
+///   3. pulse <grip_signal> or <slide_signal> (0, read back, 1, read back),
+///   4. wait until <done_signal> reads 1 (or, without one, `settle_time`),
+///   5. read the finger opening from <width_signal> [mm] (when configured).
+/// The RAPID side (docs/yumi.md, "RAPID-side contract") watches the command signals, applies the
+/// force with the SmartGripper instructions and sets the done signal. Names are configuration:
+/// every cell's RAPID program differs.
+
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include <wrench_balancing/robot/interfaces.hpp>
+#include <wrench_balancing/yumi/rws_client.hpp>
+
+namespace wrench_balancing::yumi {
+
+struct YumiGripperConfig {
+  std::string name = "right gripper";
+  RwsConfig rws;                               ///< the controller (its own RWS session)
+  std::string task = "T_ROB_R";                ///< RAPID task of this arm (T_ROB_L for left)
+  std::string module = "WB_Gripper";           ///< RAPID module holding force_symbol
+  std::string force_symbol = "wb_grip_force";  ///< PERS num: the force to apply [N]
+  std::string grip_signal = "WB_GRIP_R";       ///< pulsed: grip with the hold force
+  std::string slide_signal = "WB_SLIDE_R";     ///< pulsed: reduce to the sliding force
+  std::string done_signal = "WB_GRIP_DONE_R";  ///< RAPID sets 1 when done; "" = none
+  std::string width_signal = "hand_ActualPosition_R";  ///< finger opening [mm]; "" = none
+  double min_force = 0.0;                              ///< smallest accepted force [N]
+  double max_force = 20.0;          ///< largest accepted force [N] (SmartGripper: 20 N)
+  double completion_timeout = 3.0;  ///< wait for done_signal at most this long [s]
+  double poll_interval = 0.02;      ///< between done_signal reads [s]
+  double settle_time = 0.3;         ///< wait after the pulse when done_signal is "" [s]
+};
+
+/// Worker-side counters.
+struct YumiGripperStatus {
+  std::uint64_t requests_accepted = 0;
+  std::uint64_t requests_completed = 0;
+  std::uint64_t requests_failed = 0;
+  std::uint64_t requests_replaced = 0;  ///< overwritten in the mailbox before they started
+  std::uint64_t width_read_failures = 0;
+};
+
+/// A SmartGripper (robot::Gripper) commanded over RWS.
+class YumiGripper final : public robot::Gripper {
+ public:
+  /// Throws std::invalid_argument for a bad field (empty signal name, force range, ...).
+  explicit YumiGripper(YumiGripperConfig config);
+  ~YumiGripper() override;
+  YumiGripper(const YumiGripper&) = delete;
+  YumiGripper& operator=(const YumiGripper&) = delete;
+
+  /// Creates the RWS client and starts the worker.
+  robot::ReturnType configure() override;
+  /// Checks that the controller answers (GET /rw/panel/opmode).
+  robot::ReturnType activate() override;
+  /// Drops a request not yet started; one in progress finishes.
+  robot::ReturnType deactivate() override;
+  robot::LifecycleState lifecycle_state() const noexcept override;
+  std::string_view name() const noexcept override;
+
+  /// Mode (kMoving while busy, kFault after a failed request), force [N], width [m].
+  robot::ReturnType read(robot::GripperState& state) noexcept override;
+  /// Queues "grip with `force` [N]"; kError when inactive or force outside [min, max].
+  robot::ReturnType request_grip(double force) noexcept override;
+  /// Queues "slide with `force` [N]"; kError when inactive or force outside [min, max].
+  robot::ReturnType request_slide(double force) noexcept override;
+
+  /// Why the last request (or activate) failed; "" when the last one succeeded.
+  std::string last_error() const;
+  YumiGripperStatus status() const noexcept;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace wrench_balancing::yumi

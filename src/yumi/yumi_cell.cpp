@@ -1,0 +1,161 @@
+#include <wrench_balancing/yumi/yumi_cell.hpp>
+
+#include <wrench_balancing/core/assert.hpp>
+
+namespace wrench_balancing::yumi {
+
+using robot::ReturnType;
+
+YumiCellConfig::YumiCellConfig() {
+  YumiCellConfig& c = *this;
+  c.arms[0].name = "right arm";
+  c.arms[0].side = motion::YumiSide::kRight;
+  c.arms[0].port = 6512;
+  c.arms[1].name = "left arm";
+  c.arms[1].side = motion::YumiSide::kLeft;
+  c.arms[1].port = 6511;
+
+  c.grippers[0].name = "right gripper";
+  c.grippers[0].task = "T_ROB_R";
+  c.grippers[0].grip_signal = "WB_GRIP_R";
+  c.grippers[0].slide_signal = "WB_SLIDE_R";
+  c.grippers[0].done_signal = "WB_GRIP_DONE_R";
+  c.grippers[0].width_signal = "hand_ActualPosition_R";
+  c.grippers[1].name = "left gripper";
+  c.grippers[1].task = "T_ROB_L";
+  c.grippers[1].grip_signal = "WB_GRIP_L";
+  c.grippers[1].slide_signal = "WB_SLIDE_L";
+  c.grippers[1].done_signal = "WB_GRIP_DONE_L";
+  c.grippers[1].width_signal = "hand_ActualPosition_L";
+
+  c.sensors[0].name = "right F/T sensor";
+  c.sensors[0].sensor_address = "192.168.1.1";
+  c.sensors[1].name = "left F/T sensor";
+  c.sensors[1].sensor_address = "192.168.1.2";
+  c.set_rws(c.rws);
+}
+
+void YumiCellConfig::set_rws(const RwsConfig& rws_config) {
+  rws = rws_config;
+  for (auto& g : grippers) g.rws = rws_config;
+}
+
+struct YumiCell::Impl {
+  explicit Impl(YumiCellConfig c)
+      : config(std::move(c)),
+        rws(config.rws),
+        arms{std::make_unique<EgmArm>(config.arms[0]), std::make_unique<EgmArm>(config.arms[1])},
+        grippers{std::make_unique<YumiGripper>(config.grippers[0]),
+                 std::make_unique<YumiGripper>(config.grippers[1])},
+        sensors{std::make_unique<OptoForceSensor>(config.sensors[0]),
+                std::make_unique<OptoForceSensor>(config.sensors[1])} {}
+
+  YumiCellConfig config;
+  RwsClient rws;
+  std::array<std::unique_ptr<EgmArm>, 2> arms;
+  std::array<std::unique_ptr<YumiGripper>, 2> grippers;
+  std::array<std::unique_ptr<OptoForceSensor>, 2> sensors;
+  SteadyClock clock;
+};
+
+YumiCell::YumiCell(YumiCellConfig config) : impl_(std::make_unique<Impl>(std::move(config))) {}
+YumiCell::~YumiCell() = default;
+
+CellResult YumiCell::configure() {
+  Impl& s = *impl_;
+  for (std::size_t i = 0; i < 2; ++i) {
+    if (s.arms[i]->configure() != ReturnType::kOk) return {false, s.arms[i]->last_error()};
+    if (s.sensors[i]->configure() != ReturnType::kOk) return {false, s.sensors[i]->last_error()};
+    if (s.grippers[i]->configure() != ReturnType::kOk) {
+      return {false, s.grippers[i]->last_error()};
+    }
+  }
+  return {true, ""};
+}
+
+CellResult YumiCell::activate() {
+  Impl& s = *impl_;
+  CellResult configured = configure();
+  if (!configured.ok) return configured;
+  const RwsResult opmode = s.rws.get_opmode();
+  if (!opmode.ok) return {false, opmode.message};
+  if (s.config.require_auto && opmode.value != "AUTO") {
+    return {false, "controller opmode is " + opmode.value +
+                       ": EGM needs AUTO (turn the key switch, or set require_auto = false)"};
+  }
+  if (s.config.motors_on) {
+    const RwsResult r = s.rws.set_motors(true);
+    if (!r.ok) return {false, r.message};
+  }
+  if (s.config.start_rapid) {
+    RwsResult r = s.rws.reset_program_pointer();
+    if (r.ok) r = s.rws.start_rapid();
+    if (!r.ok) return {false, r.message};
+  }
+  for (const std::string& signal : s.config.egm_start_signals) {
+    const RwsResult r = s.rws.pulse_signal(signal);
+    if (!r.ok) return {false, r.message};
+  }
+  for (std::size_t i = 0; i < 2; ++i) {
+    if (s.arms[i]->activate() != ReturnType::kOk) return {false, s.arms[i]->last_error()};
+  }
+  for (std::size_t i = 0; i < 2; ++i) {
+    if (s.sensors[i]->activate() != ReturnType::kOk) return {false, s.sensors[i]->last_error()};
+    if (s.grippers[i]->activate() != ReturnType::kOk) {
+      return {false, s.grippers[i]->last_error()};
+    }
+  }
+  return {true, ""};
+}
+
+CellResult YumiCell::deactivate() {
+  Impl& s = *impl_;
+  CellResult result{true, ""};
+  auto note = [&result](const std::string& what) {
+    if (result.ok) result = {false, what};
+  };
+  for (auto& a : s.arms) a->hold();
+  for (const std::string& signal : s.config.egm_stop_signals) {
+    const RwsResult r = s.rws.pulse_signal(signal);
+    if (!r.ok) note(r.message);
+  }
+  for (std::size_t i = 0; i < 2; ++i) {
+    s.arms[i]->deactivate();
+    s.sensors[i]->deactivate();
+    s.grippers[i]->deactivate();
+  }
+  if (s.config.motors_off_on_deactivate) {
+    const RwsResult r = s.rws.set_motors(false);
+    if (!r.ok) note(r.message);
+  }
+  return result;
+}
+
+robot::Cell YumiCell::cell() {
+  Impl& s = *impl_;
+  robot::Cell c;
+  for (std::size_t i = 0; i < 2; ++i) {
+    c.arms[i] = s.arms[i].get();
+    c.grippers[i] = s.grippers[i].get();
+    c.sensors[i] = s.sensors[i].get();
+  }
+  c.tray_pose = nullptr;
+  c.clock = &s.clock;
+  return c;
+}
+
+namespace {
+std::size_t checked(int i) {
+  if (i != 0 && i != 1) throw_invalid_argument("YumiCell", "arm index", i, "must be 0 or 1");
+  return static_cast<std::size_t>(i);
+}
+}  // namespace
+
+EgmArm& YumiCell::arm(int i) { return *impl_->arms[checked(i)]; }
+YumiGripper& YumiCell::gripper(int i) { return *impl_->grippers[checked(i)]; }
+OptoForceSensor& YumiCell::sensor(int i) { return *impl_->sensors[checked(i)]; }
+SteadyClock& YumiCell::clock() noexcept { return impl_->clock; }
+RwsClient& YumiCell::rws() { return impl_->rws; }
+const YumiCellConfig& YumiCell::config() const noexcept { return impl_->config; }
+
+}  // namespace wrench_balancing::yumi
