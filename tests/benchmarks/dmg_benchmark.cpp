@@ -1,6 +1,8 @@
 // DMG benchmarks: construction of the paper tray's graph at the default resolution; Dijkstra on a
 // graph of about 10k nodes / 40k edges (84k arcs), ours against Boost Graph's
-// dijkstra_shortest_paths on the same CSR graph; and Algorithm 1 on that graph.
+// dijkstra_shortest_paths on the same CSR graph; and Algorithm 1 on that graph and on the paper
+// tray at the default resolution, beside the straightforward reference implementation
+// (tests/planning/reference_planner.hpp: one A* search per leg with the straight-line bound).
 
 #include <benchmark/benchmark.h>
 
@@ -12,6 +14,8 @@
 #include <wrench_balancing/planning/dmg.hpp>
 #include <wrench_balancing/planning/in_hand_planner.hpp>
 #include <wrench_balancing/planning/shortest_path.hpp>
+
+#include "../planning/reference_planner.hpp"
 
 #ifdef WRENCH_BALANCING_HAVE_BOOST_GRAPH
 #include <boost/graph/compressed_sparse_row_graph.hpp>
@@ -98,22 +102,53 @@ void BM_DijkstraBoostCsr(benchmark::State& state) {
 BENCHMARK(BM_DijkstraBoostCsr)->Unit(benchmark::kMicrosecond);
 #endif
 
-void BM_Algorithm1LargeDmg(benchmark::State& state) {
-  const planning::Dmg& dmg = large_dmg();
-  planning::InHandProblem problem;
+const planning::Dmg& default_dmg() {
+  static const planning::Dmg dmg = planning::Dmg::build(model::TrayModel::paper_tray(),
+                                                        model::GripperModel::yumi_smart_gripper());
+  return dmg;
+}
+
+// Arms on the short edges; targets on the long edges (the swapped assignment goes half round).
+template <typename Problem>
+Problem benchmark_problem() {
+  Problem problem;
   problem.start = {planning::Grasp{Vector2(-0.145, 0.0), 0.0},
                    planning::Grasp{Vector2(0.145, 0.0), kPi}};
   problem.targets = {Vector2(-0.05, -0.095), Vector2(0.05, 0.095)};
   problem.f_com = Vector3(0.0, 0.0, -0.186 * kStandardGravity);
+  return problem;
+}
+
+// Arg 0: graph (1 = 2 mm, 10.9k nodes; 0 = default 5 mm, 1668 nodes); arg 1: goal-directed.
+void BM_Algorithm1(benchmark::State& state) {
+  const planning::Dmg& dmg = state.range(0) != 0 ? large_dmg() : default_dmg();
+  const auto problem = benchmark_problem<planning::InHandProblem>();
   planning::PlannerOptions options;
-  options.path.goal_directed = state.range(0) != 0;
+  options.path.goal_directed = state.range(1) != 0;
   planning::InHandWorkspace ws;
   for (auto _ : state) {
     const planning::InHandPlan plan = planning::find_in_hand_paths(dmg, problem, options, ws);
     benchmark::DoNotOptimize(plan.chosen);
   }
-  state.SetLabel(options.path.goal_directed ? "A* (default)" : "plain Dijkstra");
+  state.counters["nodes"] = static_cast<double>(dmg.num_nodes());
+  state.SetLabel(options.path.goal_directed ? "A* landmarks (default)" : "plain Dijkstra");
 }
-BENCHMARK(BM_Algorithm1LargeDmg)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Algorithm1)->Args({1, 1})->Args({1, 0})->Args({0, 1})->Unit(benchmark::kMillisecond);
+
+// The reference implementation (before the speed work) on the same problems.
+void BM_Algorithm1Reference(benchmark::State& state) {
+  const planning::Dmg& dmg = state.range(0) != 0 ? large_dmg() : default_dmg();
+  const auto problem = benchmark_problem<planning::reference::InHandProblem>();
+  planning::reference::PlannerOptions options;
+  planning::reference::InHandWorkspace ws;
+  for (auto _ : state) {
+    const planning::reference::InHandPlan plan =
+        planning::reference::find_in_hand_paths(dmg, problem, options, ws);
+    benchmark::DoNotOptimize(plan.chosen);
+  }
+  state.counters["nodes"] = static_cast<double>(dmg.num_nodes());
+  state.SetLabel("reference: A* straight-line bound, 8 searches");
+}
+BENCHMARK(BM_Algorithm1Reference)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 
 }  // namespace

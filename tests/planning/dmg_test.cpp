@@ -7,20 +7,15 @@
 
 #include <wrench_balancing/core/angles.hpp>
 
+#include "planning/planning_fixtures.hpp"
+
 namespace wrench_balancing::planning {
 namespace {
 
 const model::GripperModel kGripper = model::GripperModel::yumi_smart_gripper();
 
 // The paper tray at 10 mm (the tests run in Debug and under sanitizers; the default is 5 mm).
-const Dmg& paper_dmg() {
-  static const Dmg dmg = [] {
-    DmgOptions options;
-    options.resolution = 0.01;
-    return Dmg::build(model::TrayModel::paper_tray(), kGripper, options);
-  }();
-  return dmg;
-}
+const Dmg& paper_dmg() { return testing::paper_tray_dmg_1cm(); }
 
 double depth(const model::TrayModel& tray, const Vector2& p) {
   return -tray.outline.signed_distance(p);
@@ -155,6 +150,7 @@ TEST(Dmg, BottomFeatureRemovesNodesForTheOppositeFinger) {
   const Dmg& plain = paper_dmg();
   const Dmg footed = Dmg::build(tray, kGripper, options);
   const std::uint32_t K = static_cast<std::uint32_t>(options.angle_samples);
+  const Aabb foot_box = aabb_of(foot);
   auto count_configurations = [&](const Dmg& dmg, std::size_t& over_foot) {
     std::size_t total = 0;
     over_foot = 0;
@@ -162,6 +158,11 @@ TEST(Dmg, BottomFeatureRemovesNodesForTheOppositeFinger) {
       for (std::uint32_t s = 0; s < n.samples.count; ++s) {
         const double t = dmg.sample_angle((n.samples.first + s) % K);
         ++total;
+        // Cheap reject first: a finger whose box misses the foot's box cannot touch it.
+        Aabb finger_box = finger_shape(kGripper, n.p, Vector2(std::cos(t), std::sin(t))).bounds();
+        finger_box.lo -= Vector2::Constant(1e-9);  // margin for the two constructions' rounding
+        finger_box.hi += Vector2::Constant(1e-9);
+        if (!finger_box.overlaps(foot_box)) continue;
         if (gripper_footprint(kGripper, n.p, t)[0].intersects(foot)) ++over_foot;
       }
     }

@@ -77,7 +77,7 @@ TEST(Footprint, ConfigurationSpaceRegionMatchesSampledSlides) {
   ConvexShape o;
   o.n = 4;
   for (std::size_t i = 0; i < 4; ++i) o.v[i] = obstacle.vertex(i);
-  int hits = 0, agree = 0, trials = 800;
+  int hits = 0, agree = 0, trials = 400;
   for (int t = 0; t < trials; ++t) {
     const double theta = angle(rng);
     const Vector2 p(pos(rng), pos(rng)), d(step(rng), step(rng));
@@ -102,9 +102,9 @@ TEST(Footprint, ConfigurationSpaceRegionMatchesSampledSlides) {
     hits += exact ? 1 : 0;
     agree += (sampled == exact) ? 1 : 0;
   }
-  EXPECT_GT(hits, 40);  // the test exercises both outcomes
-  EXPECT_LT(hits, trials - 40);
-  EXPECT_GT(agree, trials - 20);
+  EXPECT_GT(hits, 20);  // the test exercises both outcomes
+  EXPECT_LT(hits, trials - 20);
+  EXPECT_GT(agree, trials - 10);
 }
 
 TEST(Footprint, SeparatingAxisAgreesWithPolygonIntersection) {

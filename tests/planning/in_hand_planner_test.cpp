@@ -7,6 +7,8 @@
 
 #include <wrench_balancing/core/angles.hpp>
 
+#include "planning/planning_fixtures.hpp"
+
 namespace wrench_balancing::planning {
 namespace {
 
@@ -18,10 +20,7 @@ DmgOptions coarse() {
   return options;
 }
 
-const Dmg& paper_dmg() {
-  static const Dmg dmg = Dmg::build(model::TrayModel::paper_tray(), kGripper, coarse());
-  return dmg;
-}
+const Dmg& paper_dmg() { return testing::paper_tray_dmg_1cm(); }
 
 // Only a strip along the bottom edge is graspable: grippers cannot pass each other there.
 const Dmg& corridor_dmg() {

@@ -7,19 +7,14 @@
 
 #include <wrench_balancing/core/angles.hpp>
 
+#include "planning/planning_fixtures.hpp"
+
 namespace wrench_balancing::planning {
 namespace {
 
 const model::GripperModel kGripper = model::GripperModel::yumi_smart_gripper();
 
-const Dmg& coarse_dmg() {
-  static const Dmg dmg = [] {
-    DmgOptions options;
-    options.resolution = 0.01;
-    return Dmg::build(model::TrayModel::paper_tray(), kGripper, options);
-  }();
-  return dmg;
-}
+const Dmg& coarse_dmg() { return testing::paper_tray_dmg_1cm(); }
 
 std::uint32_t node_near(const Dmg& dmg, const Vector2& p, double theta) {
   std::uint32_t n = 0;

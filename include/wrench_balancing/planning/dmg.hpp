@@ -15,6 +15,8 @@
 /// An edge joins nodes at neighbouring grid points (8-neighbourhood) when the gripper can slide
 /// between them at a common angle with the swept finger and palm feasible; the edge keeps the
 /// longest run of such angles (its `sweep`) and the slide length as its cost.
+/// build() also stores, for A*, the obstacle-free distances from kLandmarks landmark nodes per
+/// component to every node (landmark_bound()).
 /// The graph is constant after build(): queries take a separate workspace (shortest_path.hpp).
 /// Node ids are stable: grid points row by row (y, then x, increasing), runs by start angle.
 
@@ -22,7 +24,9 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <limits>
+#include <queue>
 #include <string>
 #include <utility>
 #include <vector>
@@ -103,6 +107,7 @@ class DexterousManipulationGraph {
     g.build_nodes();
     g.build_edges();
     g.build_components();
+    g.build_landmarks();
     return g;
   }
 
@@ -127,6 +132,26 @@ class DexterousManipulationGraph {
   const std::vector<std::uint32_t>& arc_begins() const noexcept { return arc_begin_; }
   const std::vector<std::uint32_t>& arc_heads() const noexcept { return arc_head_; }
   const std::vector<double>& arc_weights() const noexcept { return arc_weight_; }
+
+  // ---- landmarks (ALT lower bounds for goal-directed search) --------------------------------
+  /// Landmarks per component: each component has up to this many landmark nodes, chosen by
+  /// farthest-point selection; slot l of a node holds its distance from its component's l-th
+  /// landmark (obstacle-free edge lengths) [m].
+  static constexpr std::size_t kLandmarks = 8;
+  /// Obstacle-free distances of node n from the landmarks of its component: kLandmarks values [m].
+  const double* landmark_distances(std::uint32_t n) const noexcept {
+    return landmark_dist_.data() + static_cast<std::size_t>(n) * kLandmarks;
+  }
+  /// A lower bound on the obstacle-free distance between nodes n and m of one component,
+  /// max_l |d(l, n) - d(l, m)| (triangle inequality) [m]. Obstacles only raise costs, so it
+  /// bounds every query's cost too.
+  double landmark_bound(std::uint32_t n, std::uint32_t m) const noexcept {
+    const double* a = landmark_distances(n);
+    const double* b = landmark_distances(m);
+    double h = 0.0;
+    for (std::size_t l = 0; l < kLandmarks; ++l) h = std::max(h, std::abs(a[l] - b[l]));
+    return h;
+  }
 
   // ---- discretisation ------------------------------------------------------------------------
   const DmgOptions& options() const noexcept { return options_; }
@@ -319,12 +344,16 @@ class DexterousManipulationGraph {
     const auto K = static_cast<std::uint32_t>(options_.angle_samples);
     std::vector<char> feasible(K);
     point_begin_.assign(nx_ * ny_ + 1, 0);
+    const double reach_limit = geometry_.gripper.finger_length * (1.0 + 1e-9) + 1e-12;
     for (std::size_t j = 0; j < ny_; ++j) {
       for (std::size_t i = 0; i < nx_; ++i) {
         const std::size_t g = j * nx_ + i;
         point_begin_[g] = static_cast<std::uint32_t>(nodes_.size());
         const Vector2 p = grid_position(i, j);
         if (!contact_on_tray(p)) continue;
+        // Deeper than the fingers reach: the palm's front edge (at p - finger_length u) lies
+        // inside the outline for every angle, so no angle fits (skips the interior's tests).
+        if (geometry_.tray.outline.distance_to_boundary(p) > reach_limit) continue;
         for (std::uint32_t k = 0; k < K; ++k) {
           feasible[k] = sample_clear(p, k, Vector2::Zero()) ? 1 : 0;
         }
@@ -506,6 +535,76 @@ class DexterousManipulationGraph {
     for (std::uint32_t n = 0; n < nodes_.size(); ++n) nodes_[n].component = component[n];
   }
 
+  /// Obstacle-free single-source distances (lazy binary heap; build time only).
+  void distances_from(std::uint32_t source, std::vector<double>& dist) const {
+    using Entry = std::pair<double, std::uint32_t>;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
+    dist[source] = 0.0;
+    heap.push({0.0, source});
+    while (!heap.empty()) {
+      const auto [d, n] = heap.top();
+      heap.pop();
+      if (d > dist[n]) continue;
+      for (std::uint32_t arc = arc_begin_[n]; arc < arc_begin_[n + 1]; ++arc) {
+        const std::uint32_t m = arc_head_[arc];
+        const double dm = d + arc_weight_[arc];
+        if (dm < dist[m]) {
+          dist[m] = dm;
+          heap.push({dm, m});
+        }
+      }
+    }
+  }
+
+  /// Farthest-point landmarks per component (first: farthest from the component's first node).
+  void build_landmarks() {
+    const std::size_t V = nodes_.size();
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    landmark_dist_.assign(V * kLandmarks, 0.0);
+    std::vector<double> dist(V, kInf), nearest(V, kInf);
+    std::vector<std::uint32_t> members;
+    std::vector<std::uint32_t> first_of(component_sizes_.size(), 0);
+    std::vector<char> seen(component_sizes_.size(), 0);
+    for (std::uint32_t n = 0; n < V; ++n) {
+      if (!seen[nodes_[n].component]) {
+        seen[nodes_[n].component] = 1;
+        first_of[nodes_[n].component] = n;
+      }
+    }
+    for (std::size_t c = 0; c < component_sizes_.size(); ++c) {
+      if (component_sizes_[c] < 2) continue;  // a lone node: every bound is 0
+      // Members of the component (one traversal from its first node gives them all).
+      std::fill(dist.begin(), dist.end(), kInf);
+      distances_from(first_of[c], dist);
+      members.clear();
+      for (std::uint32_t n = 0; n < V; ++n) {
+        if (dist[n] < kInf) members.push_back(n);
+      }
+      for (std::uint32_t n : members) nearest[n] = kInf;
+      std::uint32_t next = first_of[c];
+      double far = -1.0;
+      for (std::uint32_t n : members) {
+        if (dist[n] > far) {
+          far = dist[n];
+          next = n;
+        }
+      }
+      for (std::size_t l = 0; l < kLandmarks; ++l) {
+        for (std::uint32_t n : members) dist[n] = kInf;
+        distances_from(next, dist);
+        far = -1.0;
+        for (std::uint32_t n : members) {
+          landmark_dist_[static_cast<std::size_t>(n) * kLandmarks + l] = dist[n];
+          nearest[n] = std::min(nearest[n], dist[n]);
+          if (nearest[n] > far) {
+            far = nearest[n];
+            next = n;
+          }
+        }
+      }
+    }
+  }
+
   DmgGeometry geometry_;
   DmgOptions options_;
   std::size_t nx_ = 0, ny_ = 0;
@@ -523,6 +622,7 @@ class DexterousManipulationGraph {
   std::vector<std::uint32_t> arc_begin_, arc_head_, arc_edge_;
   std::vector<double> arc_weight_;
   std::vector<std::uint32_t> component_sizes_;
+  std::vector<double> landmark_dist_;  // kLandmarks per node, node-major
 };
 
 using Dmg = DexterousManipulationGraph;

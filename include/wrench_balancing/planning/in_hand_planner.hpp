@@ -9,7 +9,10 @@
 /// two paths' SIZE (node count; PathMeasure::kCost compares slide lengths plus penalties
 /// instead). The paper omits null paths; here an ordering with a missing path is invalid and is
 /// skipped, and when every ordering is invalid the status is kNoPath and `message` names each
-/// failed leg.
+/// failed leg. The eight legs are computed with four searches when the grippers are apart (a
+/// second leg reuses the same (arm, target) first-leg search when no edge it evaluated comes near
+/// the other gripper's footprints; exact, see find_in_hand_paths). InHandProblem::forbidden
+/// gives per-arm nodes a gripper must not enter (arm reachability).
 ///
 /// Load-aware ordering (beyond the paper; the default): for every candidate the wrench model
 /// (eq. 2, 6) predicts each arm's load ||f_i|| (plus what the arm already carries) and torque
@@ -23,6 +26,8 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <wrench_balancing/core/angles.hpp>
 #include <wrench_balancing/core/status.hpp>
@@ -30,6 +35,8 @@
 #include <wrench_balancing/model/wrench_model.hpp>
 #include <wrench_balancing/planning/contact_path.hpp>
 #include <wrench_balancing/planning/dmg.hpp>
+#include <wrench_balancing/planning/footprint.hpp>
+#include <wrench_balancing/planning/node_mask.hpp>
 #include <wrench_balancing/planning/obstacles.hpp>
 #include <wrench_balancing/planning/shortest_path.hpp>
 #include <wrench_balancing/planning/targets.hpp>
@@ -103,6 +110,10 @@ struct InHandProblem {
   const ObstacleSet* objects = nullptr;  ///< objects on the tray (may be null)
   Vector3 p_com = Vector3::Zero();       ///< load COM on the tray surface [m] (load-aware)
   Vector3 f_com = Vector3::Zero();       ///< the load's force at p_com in T [N] (load-aware)
+  /// Per arm (index 0 = arm 1): DMG nodes that arm's gripper must not enter, e.g. contact
+  /// configurations its arm cannot reach (inverse kinematics); null allows every node. The start
+  /// node is exempt; a leg whose goal is forbidden has no path. Size = the DMG's node count.
+  std::array<const NodeMask*, 2> forbidden{nullptr, nullptr};
 };
 
 /// One of the four candidates of Algorithm 1.
@@ -142,15 +153,19 @@ struct InHandPlan {
 struct InHandWorkspace {
   DijkstraWorkspace dijkstra;
   ObstacleSet obstacles;
+  /// Edges each first-leg search evaluated, per [arm][target].
+  std::array<std::array<std::vector<std::uint32_t>, 2>, 2> evaluated;
 };
 
 namespace detail {
 
 inline int arm_index(Arm a) noexcept { return a == Arm::kFirst ? 0 : 1; }
 
-inline std::string describe_leg(int arm, std::uint32_t from, std::uint32_t to, Status s) {
+inline std::string describe_leg(int arm, std::uint32_t from, std::uint32_t to, Status s,
+                                bool goal_forbidden = false) {
   std::ostringstream m;
   m << "arm " << arm + 1 << " node " << from << " -> " << to << ": " << to_string(s);
+  if (goal_forbidden) m << " (goal node forbidden for this arm)";
   return m.str();
 }
 
@@ -221,6 +236,17 @@ inline InHandPlan find_in_hand_paths(const Dmg& dmg, const InHandProblem& proble
     plan.message = "load-aware ordering needs a finite p_com and f_com";
     return plan;
   }
+  for (std::size_t i = 0; i < 2; ++i) {
+    const NodeMask* mask = problem.forbidden[i];
+    if (mask != nullptr && mask->size() != dmg.num_nodes()) {
+      std::ostringstream m;
+      m << "forbidden[" << i << "] covers " << mask->size() << " nodes, the DMG has "
+        << dmg.num_nodes();
+      plan.status = Status::kInvalidInput;
+      plan.message = m.str();
+      return plan;
+    }
+  }
   const double search = options.grasp_search_distance > 0.0 ? options.grasp_search_distance
                                                             : 1.5 * dmg.options().resolution;
   // n1, n2: the current grasps' nodes.
@@ -256,39 +282,15 @@ inline InHandPlan find_in_hand_paths(const Dmg& dmg, const InHandProblem& proble
     q.goal = goal.node;
     q.goal_theta = goal.theta;
     q.obstacles = &ws.obstacles;
+    q.forbidden = problem.forbidden[arm];
     return q;
   };
-  auto reset_obstacles = [&]() {
-    ws.obstacles = ObstacleSet{};
-    if (problem.objects != nullptr) {
-      for (const Obstacle& o : problem.objects->obstacles()) {
-        ws.obstacles.add(o.name, o.kind, o.footprint);
-      }
+  ws.obstacles = ObstacleSet{};
+  if (problem.objects != nullptr) {
+    for (const Obstacle& o : problem.objects->obstacles()) {
+      ws.obstacles.add(o.name, o.kind, o.footprint);
     }
-  };
-  reset_obstacles();
-  // PATHSDMG(n_start, n_goal, m_start, m_goal) for mover arm n and holder arm m.
-  auto paths_dmg = [&](InHandCandidate& c) {
-    const auto n = static_cast<std::size_t>(detail::arm_index(c.order[0]));
-    const auto m = static_cast<std::size_t>(detail::arm_index(c.order[1]));
-    ws.obstacles.add_gripper(dmg.gripper(), problem.start[m].p, problem.start[m].theta,
-                             options.gripper_clearance);  // ADDGRIPPEROBSTACLE(m_start)
-    shortest_path(dmg, make_query(n, c.goals[n]), options.path, ws.dijkstra, c.paths[n]);
-    ws.obstacles.remove_grippers();  // REMOVEGRIPPEROBSTACLE()
-    const Vector2 n_goal_p = options.exact_endpoints
-                                 ? (c.swapped_targets ? problem.targets[1 - n] : problem.targets[n])
-                                 : dmg.node(c.goals[n].node).p;
-    ws.obstacles.add_gripper(dmg.gripper(), n_goal_p, c.goals[n].theta,
-                             options.gripper_clearance);  // ADDGRIPPEROBSTACLE(n_goal)
-    shortest_path(dmg, make_query(m, c.goals[m]), options.path, ws.dijkstra, c.paths[m]);
-    ws.obstacles.remove_grippers();  // REMOVEGRIPPEROBSTACLE()
-    c.paths_valid = c.paths[0].ok() && c.paths[1].ok();
-    if (c.paths_valid) {
-      c.measure = options.measure == PathMeasure::kNodeCount
-                      ? static_cast<double>(c.paths[0].size() + c.paths[1].size())
-                      : c.paths[0].cost + c.paths[1].cost;
-    }
-  };
+  }
   // ORDEREDPATHS for both assignments (targets as given, then swapped), each in both orders.
   for (int k = 0; k < 4; ++k) {
     InHandCandidate& c = plan.candidates[static_cast<std::size_t>(k)];
@@ -297,8 +299,70 @@ inline InHandPlan find_in_hand_paths(const Dmg& dmg, const InHandProblem& proble
                            : std::array<Arm, 2>{Arm::kSecond, Arm::kFirst};
     c.goals[0] = target_nodes[c.swapped_targets ? 1 : 0];
     c.goals[1] = target_nodes[c.swapped_targets ? 0 : 1];
-    paths_dmg(c);
-    if (c.paths_valid) detail::predict_loads(problem, options.limits, c);
+  }
+  // PATHSDMG(n_start, n_goal, m_start, m_goal) for mover arm n and holder arm m.
+  // The eight legs are four (arm, target) pairs, each searched under two obstacle sets: as the
+  // first mover (the other gripper at its start) and as the second (the other gripper at its
+  // goal). Each pair is searched once as a first leg. The search depends on the obstacles only
+  // through the states of the edges it evaluated; when none of those edges' swept boxes meets
+  // either footprint of the other gripper, both obstacle sets give them the same states, the
+  // second-leg search would run identically, and its path is reused (exact, not approximate).
+  // Otherwise the second leg is searched on its own.
+  std::array<std::array<DmgPath, 2>, 2> first_leg;  // [arm][target index: 0 = p1*, 1 = p2*]
+  std::array<std::array<Aabb, 2>, 2> start_boxes;   // footprint boxes at the start grasps
+  for (std::size_t arm = 0; arm < 2; ++arm) {
+    const auto shapes = gripper_footprint(dmg.gripper(), problem.start[arm].p,
+                                          problem.start[arm].theta, options.gripper_clearance);
+    start_boxes[arm] = {aabb_of(shapes[0]), aabb_of(shapes[1])};
+  }
+  for (std::size_t n = 0; n < 2; ++n) {
+    const std::size_t m = 1 - n;
+    ws.obstacles.add_gripper(dmg.gripper(), problem.start[m].p, problem.start[m].theta,
+                             options.gripper_clearance);  // ADDGRIPPEROBSTACLE(m_start)
+    for (std::size_t t = 0; t < 2; ++t) {
+      shortest_path(dmg, make_query(n, target_nodes[t]), options.path, ws.dijkstra,
+                    first_leg[n][t]);
+      const auto& seen = ws.dijkstra.evaluated_edges();
+      ws.evaluated[n][t].assign(seen.begin(), seen.end());
+    }
+    ws.obstacles.remove_grippers();  // REMOVEGRIPPEROBSTACLE()
+  }
+  for (std::size_t k = 0; k < 4; ++k) {
+    InHandCandidate& c = plan.candidates[k];
+    const auto n = static_cast<std::size_t>(detail::arm_index(c.order[0]));
+    const auto m = static_cast<std::size_t>(detail::arm_index(c.order[1]));
+    const std::size_t target_n = c.swapped_targets ? 1 - n : n;  // index of n's target p*
+    const std::size_t target_m = 1 - target_n;
+    c.paths[n] = first_leg[n][target_n];
+    const Vector2 n_goal_p =
+        options.exact_endpoints ? problem.targets[target_n] : dmg.node(c.goals[n].node).p;
+    const auto shapes =
+        gripper_footprint(dmg.gripper(), n_goal_p, c.goals[n].theta, options.gripper_clearance);
+    const Aabb boxes[4] = {start_boxes[n][0], start_boxes[n][1], aabb_of(shapes[0]),
+                           aabb_of(shapes[1])};
+    bool independent = true;
+    for (std::uint32_t e : ws.evaluated[m][target_m]) {
+      const Aabb& eb = dmg.edge(e).bounds;
+      for (const Aabb& box : boxes) independent = independent && !eb.overlaps(box);
+      if (!independent) break;
+    }
+    if (independent) {
+      c.paths[m] = first_leg[m][target_m];
+      continue;
+    }
+    ws.obstacles.add(std::string("gripper finger"), ObstacleKind::kGripper, shapes[0]);
+    ws.obstacles.add(std::string("gripper palm"), ObstacleKind::kGripper, shapes[1]);
+    // ADDGRIPPEROBSTACLE(n_goal) above; now the second leg on its own.
+    shortest_path(dmg, make_query(m, c.goals[m]), options.path, ws.dijkstra, c.paths[m]);
+    ws.obstacles.remove_grippers();  // REMOVEGRIPPEROBSTACLE()
+  }
+  for (InHandCandidate& c : plan.candidates) {
+    c.paths_valid = c.paths[0].ok() && c.paths[1].ok();
+    if (!c.paths_valid) continue;
+    c.measure = options.measure == PathMeasure::kNodeCount
+                    ? static_cast<double>(c.paths[0].size() + c.paths[1].size())
+                    : c.paths[0].cost + c.paths[1].cost;
+    detail::predict_loads(problem, options.limits, c);
   }
   // The paper's comparison with null paths skipped: pick(x, y) returns x if x.SIZE < y.SIZE.
   auto eligible = [&](int k) {
@@ -319,11 +383,12 @@ inline InHandPlan find_in_hand_paths(const Dmg& dmg, const InHandProblem& proble
     return options.mode == OrderingMode::kPaper ||
            plan.candidates[static_cast<std::size_t>(k)].peak_utilisation <= best_peak + 1e-9;
   };
+  // Costs of equally long paths differ by rounding only: measures within 1e-9 are a tie (y).
   auto pick = [&](int x, int y) {
     if (!in_play(x)) return in_play(y) ? y : -1;
     if (!in_play(y)) return x;
     return plan.candidates[static_cast<std::size_t>(x)].measure <
-                   plan.candidates[static_cast<std::size_t>(y)].measure
+                   plan.candidates[static_cast<std::size_t>(y)].measure - 1e-9
                ? x
                : y;
   };
@@ -344,8 +409,10 @@ inline InHandPlan find_in_hand_paths(const Dmg& dmg, const InHandProblem& proble
           const auto i = static_cast<std::size_t>(detail::arm_index(a));
           if (!c.paths[i].ok()) {
             m << (first ? "" : ", ")
-              << detail::describe_leg(static_cast<int>(i), plan.starts[i].node, c.goals[i].node,
-                                      c.paths[i].status);
+              << detail::describe_leg(
+                     static_cast<int>(i), plan.starts[i].node, c.goals[i].node, c.paths[i].status,
+                     problem.forbidden[i] != nullptr && c.goals[i].node != plan.starts[i].node &&
+                         problem.forbidden[i]->forbidden(c.goals[i].node));
             first = false;
           }
         }

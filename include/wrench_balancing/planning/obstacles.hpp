@@ -8,6 +8,7 @@
 /// footprint overhangs the tray (conservative: a low object under a raised palm still counts).
 /// The obstacle set is passed to each query; the graph itself is never modified.
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <string>
@@ -73,11 +74,10 @@ class ObstacleSet {
   }
   /// REMOVEGRIPPEROBSTACLE: drops every gripper obstacle, keeps the objects.
   void remove_grippers() {
-    std::vector<Obstacle> kept;
-    for (auto& o : obstacles_) {
-      if (o.kind != ObstacleKind::kGripper) kept.push_back(std::move(o));
-    }
-    obstacles_ = std::move(kept);
+    obstacles_.erase(
+        std::remove_if(obstacles_.begin(), obstacles_.end(),
+                       [](const Obstacle& o) { return o.kind == ObstacleKind::kGripper; }),
+        obstacles_.end());
   }
 
   std::size_t size() const noexcept { return obstacles_.size(); }

@@ -1,8 +1,10 @@
 #pragma once
 /// @file
-/// DMG.SHORTESTPATH of Algorithm 1: Dijkstra's algorithm with a binary heap (O(E log V)) on the
-/// DMG's CSR adjacency, with obstacles evaluated lazily per query (only the edges the search
-/// relaxes are tested, and each once). The graph is const; every per-query buffer lives in a
+/// DMG.SHORTESTPATH of Algorithm 1: Dijkstra's algorithm (A* by default, with the straight-line
+/// and the DMG's landmark lower bounds) with a 4-ary heap (O(E log V)) on the DMG's CSR
+/// adjacency, with obstacles evaluated lazily per query (only the edges the search relaxes are
+/// tested, and each once), and optional per-query forbidden nodes (NodeMask, e.g. where the
+/// gripper's arm cannot reach). The graph is const; every per-query buffer lives in a
 /// DijkstraWorkspace (Pinocchio's Model/Data split), so concurrent queries on one graph each use
 /// their own workspace and, after the first query, a query does not allocate (pass the same
 /// DmgPath to reuse its buffers).
@@ -10,7 +12,8 @@
 /// The angle along the path: the gripper keeps its current angle while the next slide allows it
 /// (the edge's sweep contains it); otherwise it first turns, at the current point and inside the
 /// node's A_n, to the closest allowed angle (circular distance). Turns longer than pi/2 are split
-/// so that every step of the ContactPath is a short arc inside A_n.
+/// so that every step of the ContactPath is a short arc inside A_n. Turns are checked against the
+/// query's obstacles and counted in DmgPath::blocked_turns (reported, not avoided).
 
 #include <algorithm>
 #include <cmath>
@@ -25,6 +28,7 @@
 #include <wrench_balancing/core/status.hpp>
 #include <wrench_balancing/planning/contact_path.hpp>
 #include <wrench_balancing/planning/dmg.hpp>
+#include <wrench_balancing/planning/node_mask.hpp>
 #include <wrench_balancing/planning/obstacles.hpp>
 
 namespace wrench_balancing::planning {
@@ -33,8 +37,10 @@ namespace wrench_balancing::planning {
 struct PathOptions {
   ObstaclePolicy policy = ObstaclePolicy::kRemove;
   double penalty_factor = 1000.0;  ///< cost multiplier of a crossing edge under kPenalize [-]
-  /// Order the search by dist + |p_n - p_goal| (A*, same shortest costs as Dijkstra since every
-  /// edge costs at least its straight length; far fewer edges evaluated). false: plain Dijkstra.
+  /// Order the search by dist + h(n) (A*): h is the larger of |p_n - p_goal| (every edge costs at
+  /// least its straight length) and the DMG's landmark bound (obstacle-free graph distances;
+  /// obstacles only raise costs). Both are consistent, so the costs equal Dijkstra's while far
+  /// fewer nodes are searched. false: plain Dijkstra.
   bool goal_directed = true;
 
   void validate() const {
@@ -53,6 +59,16 @@ struct PathQuery {
   double start_theta = 0.0;
   double goal_theta = 0.0;
   const ObstacleSet* obstacles = nullptr;  ///< may be null (no obstacles)
+  /// Nodes the gripper must not enter (e.g. unreachable for its arm); may be null. The start
+  /// node is exempt (the gripper is already there); a forbidden goal gives kNoPath. Its size
+  /// must equal the graph's node count.
+  const NodeMask* forbidden = nullptr;
+};
+
+/// A goal of a multi-goal query (shortest_paths): node and arrival angle [rad].
+struct PathGoal {
+  std::uint32_t node = 0;
+  double theta = 0.0;
 };
 
 /// A path in the DMG. Data is meaningful only when status == Status::kOk.
@@ -65,6 +81,9 @@ struct DmgPath {
   double length = 0.0;                 ///< total slide length [m]
   double rotation = 0.0;               ///< total turning [rad]
   std::size_t obstacle_crossings = 0;  ///< edges that cross an obstacle (kPenalize only)
+  /// Turns in place during which the gripper touches an obstacle of the query (checked at the
+  /// angle samples the turn passes; reported, not avoided: DMG nodes carry no angle state).
+  std::size_t blocked_turns = 0;
 
   /// The paper's path.SIZE: the number of nodes on the path.
   std::size_t size() const noexcept { return nodes.size(); }
@@ -79,29 +98,44 @@ class DijkstraWorkspace {
 
   void resize(const Dmg& graph) {
     const std::size_t V = graph.num_nodes(), E = graph.num_edges();
-    dist_.assign(V, 0.0);
+    const std::size_t K = graph.options().angle_samples;
+    node_.assign(V, NodeState{});
     pred_arc_.assign(V, 0);
-    node_stamp_.assign(V, 0);
-    closed_stamp_.assign(V, 0);
+    heap_.assign(2 * E + 1, HeapEntry{});  // lazy insertion: at most one entry per relaxation
     edge_stamp_.assign(E, 0);
     edge_state_.assign(E, EdgeState{});
-    heap_.clear();
-    heap_.reserve(2 * E + 1);
+    evaluated_.clear();
+    evaluated_.reserve(E);
+    sample_stamp_.assign(K, 0);
+    cobs_count_.assign(K, 0);
     graph_nodes_ = V;
     graph_edges_ = E;
+    graph_samples_ = K;
     stamp_ = 0;
   }
   bool fits(const Dmg& graph) const noexcept {
-    return graph_nodes_ == graph.num_nodes() && graph_edges_ == graph.num_edges() && !dist_.empty();
+    return graph_nodes_ == graph.num_nodes() && graph_edges_ == graph.num_edges() &&
+           graph_samples_ == graph.options().angle_samples && !node_.empty();
   }
 
   /// Distance of node n from the last query's start (+inf when not reached) [m].
   double distance(std::uint32_t n) const noexcept {
-    return node_stamp_[n] == stamp_ ? dist_[n] : std::numeric_limits<double>::infinity();
+    return node_[n].stamp == stamp_ ? node_[n].dist : std::numeric_limits<double>::infinity();
   }
+  /// Edges whose state the last query evaluated (each once): the search's result depends on the
+  /// obstacles only through these edges' states, so a query with other obstacles that leave
+  /// them unchanged would give the same result.
+  const std::vector<std::uint32_t>& evaluated_edges() const noexcept { return evaluated_; }
+  /// True when node n was settled (its distance is final) in the last query.
+  bool settled(std::uint32_t n) const noexcept { return node_[n].settled == stamp_; }
 
  private:
   friend struct DijkstraAccess;
+  struct NodeState {
+    double dist = 0.0;          // tentative distance from the start [m]
+    std::uint32_t stamp = 0;    // query generation that reached the node
+    std::uint32_t settled = 0;  // query generation that settled the node
+  };
   struct EdgeState {
     SampleRun run;  ///< the angles usable under the query's obstacles
     double cost = 0.0;
@@ -109,137 +143,188 @@ class DijkstraWorkspace {
     bool crosses = false;
   };
   struct HeapEntry {
-    double d;
-    std::uint32_t n;
-    bool operator>(const HeapEntry& o) const noexcept { return d > o.d; }
+    double key = 0.0;  // dist + h
+    std::uint32_t n = 0;
   };
-  std::vector<double> dist_;
+  std::vector<NodeState> node_;
   std::vector<std::uint32_t> pred_arc_;
-  std::vector<std::uint32_t> node_stamp_, closed_stamp_, edge_stamp_;
+  std::vector<HeapEntry> heap_;  // 4-ary min-heap, lazy insertion (stale entries skipped)
+  std::vector<std::uint32_t> edge_stamp_;
   std::vector<EdgeState> edge_state_;
-  std::vector<HeapEntry> heap_;
-  // The query's convex obstacles in configuration space: for angle sample k, the regions of
-  // contact points p at which the finger body or palm touches an obstacle (obstacle ⊕ -shape).
+  std::vector<std::uint32_t> evaluated_;  // edges evaluated by the last query
+  // The query's convex obstacles in configuration space, built lazily per angle sample k: the
+  // regions of contact points at which the finger body or palm touches an obstacle
+  // (obstacle ⊕ -shape), cobs_count_[k] of them from cobs_[k * cobs_stride_].
   std::vector<ConvexRegion> cobs_;
-  std::vector<std::uint32_t> cobs_begin_;   // K + 1 offsets into cobs_
-  std::vector<Aabb> cobs_block_;            // union of the regions' boxes per block of samples
+  std::vector<std::uint32_t> cobs_count_, sample_stamp_;
+  std::size_t cobs_stride_ = 0;
+  std::vector<Aabb> obstacle_box_;          // bounding boxes of the query's obstacles
+  std::vector<const Obstacle*> convex_;     // obstacles tested through cobs_
   std::vector<const Obstacle*> nonconvex_;  // obstacles tested directly (not convex / too big)
-  std::size_t graph_nodes_ = 0, graph_edges_ = 0;
+  std::size_t graph_nodes_ = 0, graph_edges_ = 0, graph_samples_ = 0;
   std::uint32_t stamp_ = 0;
 };
 
 struct DijkstraAccess {
+  using NodeState = DijkstraWorkspace::NodeState;
+  using HeapEntry = DijkstraWorkspace::HeapEntry;
+
   /// The arc by which node n was reached in the last query.
   static std::uint32_t pred_arc(const DijkstraWorkspace& ws, std::uint32_t n) noexcept {
     return ws.pred_arc_[n];
   }
 
   /// Starts a new query generation (the stamps mark what this query has touched).
-  static void begin(DijkstraWorkspace& ws) {
+  static void begin(DijkstraWorkspace& ws) noexcept {
+    ws.evaluated_.clear();
     if (++ws.stamp_ == 0) {  // wrapped after 2^32 queries: clear the stamps once
-      std::fill(ws.node_stamp_.begin(), ws.node_stamp_.end(), 0);
-      std::fill(ws.closed_stamp_.begin(), ws.closed_stamp_.end(), 0);
+      for (auto& s : ws.node_) s.stamp = s.settled = 0;
       std::fill(ws.edge_stamp_.begin(), ws.edge_stamp_.end(), 0);
+      std::fill(ws.sample_stamp_.begin(), ws.sample_stamp_.end(), 0);
       ws.stamp_ = 1;
     }
-    ws.heap_.clear();
   }
 
-  /// Generic Dijkstra from `source`; stops when `goal` is settled (pass an id >= V to search
-  /// everything). arc_cost(arc) returns the arc's cost, or a negative value when the arc is not
-  /// traversable. Returns true when goal was settled.
-  template <typename ArcCost>
-  static bool run(const Dmg& g, std::uint32_t source, std::uint32_t goal, DijkstraWorkspace& ws,
-                  ArcCost&& arc_cost) {
-    return run(g, source, goal, ws, arc_cost, [](std::uint32_t) { return 0.0; });
+  // 4-ary min-heap on HeapEntry::key: children of i are 4i + 1 ... 4i + 4. Lazy insertion: a
+  // node is pushed again when its distance improves; the stale entries are skipped when popped.
+  // (Measured against an indexed heap with decrease-key on the DMG: lazy is 1.8x faster, as
+  // it never writes heap positions into the node records.)
+  static void heap_push(HeapEntry* heap, std::uint32_t& size, HeapEntry e) noexcept {
+    std::uint32_t i = size++;
+    while (i > 0) {
+      const std::uint32_t parent = (i - 1) >> 2;
+      if (!(e.key < heap[parent].key)) break;
+      heap[i] = heap[parent];
+      i = parent;
+    }
+    heap[i] = e;
+  }
+  static HeapEntry heap_pop(HeapEntry* heap, std::uint32_t& size) noexcept {
+    const HeapEntry top = heap[0];
+    const HeapEntry e = heap[--size];
+    std::uint32_t i = 0;
+    for (;;) {
+      const std::uint32_t c = 4 * i + 1;
+      if (c >= size) break;
+      std::uint32_t best = c;
+      double best_key = heap[c].key;
+      const std::uint32_t last = std::min(c + 4, size);
+      for (std::uint32_t k = c + 1; k < last; ++k) {
+        if (heap[k].key < best_key) {
+          best_key = heap[k].key;
+          best = k;
+        }
+      }
+      if (!(best_key < e.key)) break;
+      heap[i] = heap[best];
+      i = best;
+    }
+    heap[i] = e;
+    return top;
   }
 
-  /// run() with a consistent lower bound h(n) on the cost from n to the goal (A*; h = 0 is
-  /// Dijkstra). Heap keys are dist + h; settled distances are exact when h is consistent.
-  template <typename ArcCost, typename Heuristic>
-  static bool run(const Dmg& g, std::uint32_t source, std::uint32_t goal, DijkstraWorkspace& ws,
-                  ArcCost&& arc_cost, Heuristic&& h) {
+  /// Generic best-first search from `source` (Dijkstra for h = 0, A* otherwise) with a 4-ary
+  /// heap. arc_cost(arc) returns the arc's cost, or a negative value when the arc is not
+  /// traversable; h(n) is a consistent lower bound on the cost from n to the goal(s); stop(n) is
+  /// called when n is settled and ends the search by returning true. Returns true when stop()
+  /// ended the search.
+  template <typename ArcCost, typename Heuristic, typename Stop>
+  static bool search(const Dmg& g, std::uint32_t source, DijkstraWorkspace& ws, ArcCost&& arc_cost,
+                     Heuristic&& h, Stop&& stop) {
     begin(ws);
     const std::uint32_t stamp = ws.stamp_;
     const std::uint32_t* begins = g.arc_begins().data();
     const std::uint32_t* heads = g.arc_heads().data();
-    double* dist = ws.dist_.data();
-    std::uint32_t* node_stamp = ws.node_stamp_.data();
-    std::uint32_t* closed = ws.closed_stamp_.data();
+    NodeState* node = ws.node_.data();
+    HeapEntry* heap = ws.heap_.data();
     std::uint32_t* pred = ws.pred_arc_.data();
-    auto& heap = ws.heap_;
-    const auto cmp = std::greater<DijkstraWorkspace::HeapEntry>{};
-    dist[source] = 0.0;
-    node_stamp[source] = stamp;
+    std::uint32_t size = 0;
+    node[source] = NodeState{0.0, stamp, 0};
     pred[source] = std::numeric_limits<std::uint32_t>::max();
-    heap.push_back({h(source), source});
-    while (!heap.empty()) {
-      std::pop_heap(heap.begin(), heap.end(), cmp);
-      const DijkstraWorkspace::HeapEntry top = heap.back();
-      heap.pop_back();
-      const std::uint32_t n = top.n;
-      if (closed[n] == stamp) continue;  // a stale entry (lazy decrease-key)
-      closed[n] = stamp;
-      if (n == goal) return true;
-      const double dn = dist[n];
+    heap_push(heap, size, HeapEntry{h(source), source});
+    while (size > 0) {
+      const std::uint32_t n = heap_pop(heap, size).n;
+      if (node[n].settled == stamp) continue;  // a stale entry
+      node[n].settled = stamp;
+      if (stop(n)) return true;
+      const double dn = node[n].dist;
       for (std::uint32_t arc = begins[n], end = begins[n + 1]; arc < end; ++arc) {
         const std::uint32_t m = heads[arc];
-        if (closed[m] == stamp) continue;
+        NodeState& s = node[m];
+        const bool seen = s.stamp == stamp;
+        if (seen && s.settled == stamp) continue;
         const double w = arc_cost(arc);
         if (w < 0.0) continue;
         const double dm = dn + w;
-        if (node_stamp[m] != stamp || dm < dist[m]) {
-          node_stamp[m] = stamp;
-          dist[m] = dm;
-          pred[m] = arc;
-          heap.push_back({dm + h(m), m});
-          std::push_heap(heap.begin(), heap.end(), cmp);
+        if (!seen) {
+          s = NodeState{dm, stamp, 0};
+        } else if (dm < s.dist) {
+          s.dist = dm;
+        } else {
+          continue;
         }
+        pred[m] = arc;
+        heap_push(heap, size, HeapEntry{dm + h(m), m});
       }
     }
     return false;
   }
 
-  /// Angle samples per union box of configuration-space regions.
-  static constexpr std::uint32_t kCobsBlock = 4;
+  /// Dijkstra from `source` until `goal` is settled (an id >= V searches everything).
+  template <typename ArcCost>
+  static bool run(const Dmg& g, std::uint32_t source, std::uint32_t goal, DijkstraWorkspace& ws,
+                  ArcCost&& arc_cost) {
+    return search(
+        g, source, ws, arc_cost, [](std::uint32_t) { return 0.0; },
+        [goal](std::uint32_t n) { return n == goal; });
+  }
 
-  /// Prepares the query's obstacles: configuration-space regions per angle sample.
+  /// Lists the query's obstacles; configuration-space regions are built on demand per sample.
   static void prepare_obstacles(const Dmg& g, const ObstacleSet* obstacles, DijkstraWorkspace& ws) {
-    const auto K = static_cast<std::uint32_t>(g.options().angle_samples);
-    const std::uint32_t B = kCobsBlock;
-    ws.cobs_.clear();
-    ws.cobs_begin_.assign(K + 1, 0);
-    ws.cobs_block_.assign((K + B - 1) / B, Aabb{});
+    ws.obstacle_box_.clear();
+    ws.convex_.clear();
     ws.nonconvex_.clear();
     if (obstacles == nullptr) return;
     for (const Obstacle& o : obstacles->obstacles()) {
-      if (!o.prepared.use_convex || o.prepared.convex.n > 12) ws.nonconvex_.push_back(&o);
-    }
-    for (std::uint32_t k = 0; k < K; ++k) {
-      ws.cobs_begin_[k] = static_cast<std::uint32_t>(ws.cobs_.size());
-      const Vector2& u = g.sample_direction(k);
-      for (const ConvexShape& shape : {finger_shape(g.gripper(), Vector2::Zero(), u),
-                                       palm_shape(g.gripper(), Vector2::Zero(), u)}) {
-        ConvexShape reflected = shape;  // -shape: a half turn keeps the vertex order CCW
-        for (std::size_t i = 0; i < reflected.n; ++i) reflected.v[i] = -shape.v[i];
-        for (const Obstacle& o : obstacles->obstacles()) {
-          if (!o.prepared.use_convex || o.prepared.convex.n > 12) continue;
-          ws.cobs_.push_back(
-              minkowski_sum(o.prepared.convex.v, o.prepared.convex.n, reflected.v, reflected.n));
-          ws.cobs_block_[k / B].extend(ws.cobs_.back().bounds);
-        }
+      ws.obstacle_box_.push_back(o.bounds);
+      if (!o.prepared.use_convex || o.prepared.convex.n > 12) {
+        ws.nonconvex_.push_back(&o);
+      } else {
+        ws.convex_.push_back(&o);
       }
     }
-    ws.cobs_begin_[K] = static_cast<std::uint32_t>(ws.cobs_.size());
+    ws.cobs_stride_ = 2 * ws.convex_.size();
+    const std::size_t need = ws.cobs_stride_ * g.options().angle_samples;
+    if (ws.cobs_.size() < need) ws.cobs_.resize(need);  // grows only: no allocation once large
+  }
+
+  /// The configuration-space regions of angle sample k (built on first use in this query).
+  static std::uint32_t sample_regions(const Dmg& g, DijkstraWorkspace& ws, std::uint32_t k) {
+    if (ws.sample_stamp_[k] == ws.stamp_) return ws.cobs_count_[k];
+    ws.sample_stamp_[k] = ws.stamp_;
+    ConvexRegion* out = ws.cobs_.data() + static_cast<std::size_t>(k) * ws.cobs_stride_;
+    std::uint32_t count = 0;
+    const Vector2& u = g.sample_direction(k);
+    for (const ConvexShape& shape : {finger_shape(g.gripper(), Vector2::Zero(), u),
+                                     palm_shape(g.gripper(), Vector2::Zero(), u)}) {
+      ConvexShape reflected = shape;  // -shape: a half turn keeps the vertex order CCW
+      for (std::size_t i = 0; i < reflected.n; ++i) reflected.v[i] = -shape.v[i];
+      for (const Obstacle* o : ws.convex_) {
+        out[count++] =
+            minkowski_sum(o->prepared.convex.v, o->prepared.convex.n, reflected.v, reflected.n);
+      }
+    }
+    return ws.cobs_count_[k] = count;
   }
 
   /// True when the slide of edge (p_a -> p_a + d) at angle sample k clears the query's obstacles.
-  static bool slide_clear(const Dmg& g, const DijkstraWorkspace& ws, const Vector2& pa,
-                          const Vector2& d, const Aabb& segment_box, std::uint32_t k) noexcept {
-    if (ws.cobs_block_[k / kCobsBlock].overlaps(segment_box)) {
-      for (std::uint32_t c = ws.cobs_begin_[k]; c < ws.cobs_begin_[k + 1]; ++c) {
-        const ConvexRegion& r = ws.cobs_[c];
-        if (r.bounds.overlaps(segment_box) && r.hits_segment(pa, pa + d)) return false;
+  static bool slide_clear(const Dmg& g, DijkstraWorkspace& ws, const Vector2& pa, const Vector2& d,
+                          const Aabb& segment_box, std::uint32_t k) {
+    if (!ws.convex_.empty()) {
+      const std::uint32_t count = sample_regions(g, ws, k);
+      const ConvexRegion* r = ws.cobs_.data() + static_cast<std::size_t>(k) * ws.cobs_stride_;
+      for (std::uint32_t c = 0; c < count; ++c) {
+        if (r[c].bounds.overlaps(segment_box) && r[c].hits_segment(pa, pa + d)) return false;
       }
     }
     if (ws.nonconvex_.empty()) return true;
@@ -253,20 +338,81 @@ struct DijkstraAccess {
     return true;
   }
 
-  /// The edge's state under the query's obstacles (evaluated on first use in this query).
-  static const DijkstraWorkspace::EdgeState& edge_state(const Dmg& g, std::uint32_t e,
-                                                        const ObstacleSet* obstacles,
-                                                        const PathOptions& options,
-                                                        DijkstraWorkspace& ws) {
+  /// True when the gripper at contact point p and angle sample k clears the query's obstacles.
+  static bool pose_clear(const Dmg& g, DijkstraWorkspace& ws, const Vector2& p, std::uint32_t k) {
+    if (!ws.convex_.empty()) {
+      const std::uint32_t count = sample_regions(g, ws, k);
+      const ConvexRegion* r = ws.cobs_.data() + static_cast<std::size_t>(k) * ws.cobs_stride_;
+      for (std::uint32_t c = 0; c < count; ++c) {
+        if (r[c].contains(p)) return false;
+      }
+    }
+    if (ws.nonconvex_.empty()) return true;
+    const Vector2& u = g.sample_direction(k);
+    const ConvexShape finger = finger_shape(g.gripper(), p, u);
+    const ConvexShape palm = palm_shape(g.gripper(), p, u);
+    const Aabb fb = finger.bounds(), pb = palm.bounds();
+    for (const Obstacle* o : ws.nonconvex_) {
+      if (o->prepared.touches(finger, fb) || o->prepared.touches(palm, pb)) return false;
+    }
+    return true;
+  }
+
+  /// True when a turn in place at p from `from` by `turn` [rad] (counter-clockwise positive)
+  /// passes an angle sample at which the gripper touches one of the query's obstacles. The
+  /// sweep is tested at the DMG's angle samples on the arc (both ends included).
+  static bool turn_blocked(const Dmg& g, DijkstraWorkspace& ws, const Vector2& p, double from,
+                           double turn) {
+    if (ws.obstacle_box_.empty() || turn == 0.0) return false;
+    // Cull: at any angle the finger body and palm lie within this radius of p.
+    const model::GripperModel& gr = g.gripper();
+    const double reach = std::hypot(gr.finger_length + gr.palm_length,
+                                    0.5 * std::max(gr.finger_width, gr.palm_width));
+    Aabb disc;
+    disc.extend(p - Vector2::Constant(reach));
+    disc.extend(p + Vector2::Constant(reach));
+    if (!may_hit(ws, disc)) return false;
+    const auto K = static_cast<std::uint32_t>(g.options().angle_samples);
+    for (std::uint32_t k = 0; k < K; ++k) {
+      const double a = g.sample_angle(k);
+      const double along =
+          turn > 0.0 ? wrap_angle_positive(a - from) : wrap_angle_positive(from - a);
+      const double on_arc = std::min(along, kTwoPi - along) <= 1e-9 ? 0.0 : along;
+      if (on_arc > std::abs(turn) + 1e-9) continue;
+      if (!pose_clear(g, ws, p, k)) return true;
+    }
+    return false;
+  }
+
+  /// True when some obstacle's bounding box overlaps `box`.
+  static bool may_hit(const DijkstraWorkspace& ws, const Aabb& box) noexcept {
+    for (const Aabb& o : ws.obstacle_box_) {
+      if (box.overlaps(o)) return true;
+    }
+    return false;
+  }
+
+  /// The edge's state under the query's obstacles (evaluated on first use in this query). An
+  /// angle sample is tested only when the edge's precomputed swept box for its block of samples
+  /// overlaps an obstacle's box; elsewhere the slide is clear without a test.
+  __attribute__((always_inline)) static inline const DijkstraWorkspace::EdgeState& edge_state(
+      const Dmg& g, std::uint32_t e, const PathOptions& options, DijkstraWorkspace& ws) {
+    if (ws.edge_stamp_[e] == ws.stamp_) return ws.edge_state_[e];
+    return evaluate_edge(g, e, options, ws);
+  }
+
+  /// edge_state() on first use: the edge's run and cost under the query's obstacles.
+  __attribute__((noinline)) static const DijkstraWorkspace::EdgeState& evaluate_edge(
+      const Dmg& g, std::uint32_t e, const PathOptions& options, DijkstraWorkspace& ws) {
     DijkstraWorkspace::EdgeState& st = ws.edge_state_[e];
-    if (ws.edge_stamp_[e] == ws.stamp_) return st;
     ws.edge_stamp_[e] = ws.stamp_;
+    ws.evaluated_.push_back(e);  // capacity E: no allocation
     const DmgEdge& edge = g.edge(e);
     st.run = edge.samples;
     st.cost = edge.length;
     st.traversable = true;
     st.crosses = false;
-    if (obstacles == nullptr || obstacles->empty() || !obstacles->may_hit(edge.bounds)) return st;
+    if (ws.obstacle_box_.empty() || !may_hit(ws, edge.bounds)) return st;
     // Test each angle of the sweep; keep the longest run of angles that clears every obstacle.
     const auto K = static_cast<std::uint32_t>(g.options().angle_samples);
     const Vector2& pa = g.node(edge.a).p;
@@ -274,23 +420,17 @@ struct DijkstraAccess {
     Aabb segment_box;
     segment_box.extend(pa);
     segment_box.extend(pa + d);
-    if (ws.nonconvex_.empty()) {
-      // Coarse pass: does any block of angles of the sweep have a region near the segment?
-      bool near = false;
-      for (std::uint32_t s = 0; s < edge.samples.count && !near;) {
-        const std::uint32_t k = (edge.samples.first + s) % K;
-        near = ws.cobs_block_[k / kCobsBlock].overlaps(segment_box);
-        s += kCobsBlock - k % kCobsBlock;  // to the first sample of the next block
-      }
-      if (!near) return st;
-    }
     SampleRun best{}, current{};
     const bool full = edge.samples.count >= K;
     std::uint32_t leading = 0;  // length of the clear run at the start (to merge when full)
     bool in_leading = true;
+    bool block_near = false;
     for (std::uint32_t s = 0; s < edge.samples.count; ++s) {
       const std::uint32_t k = (edge.samples.first + s) % K;
-      if (slide_clear(g, ws, pa, d, segment_box, k)) {
+      if (s % Dmg::kSamplesPerBlock == 0) {
+        block_near = may_hit(ws, g.edge_block_bounds(e, s / Dmg::kSamplesPerBlock));
+      }
+      if (!block_near || slide_clear(g, ws, pa, d, segment_box, k)) {
         if (current.count == 0) current.first = k;
         ++current.count;
         if (in_leading) ++leading;
@@ -327,9 +467,11 @@ inline AngleInterval run_to_interval(const Dmg& g, const SampleRun& run) noexcep
 }
 
 /// Appends the turn from `from` to `to` at point p inside the arc `allowed` (split into steps of
-/// at most pi/2 so the shortest-arc interpolation stays inside the arc). Returns |turn| [rad].
+/// at most pi/2 so the shortest-arc interpolation stays inside the arc). Returns |turn| [rad];
+/// `signed_turn` (if given) receives the signed turn [rad], counter-clockwise positive.
 inline double append_turn(ContactPath& path, const Vector2& p, double from, double to,
-                          const AngleInterval& allowed) {
+                          const AngleInterval& allowed, double* signed_turn = nullptr) {
+  if (signed_turn != nullptr) *signed_turn = 0.0;
   if (angular_distance(from, to) < 1e-12) return 0.0;
   double delta;
   if (allowed.is_full()) {
@@ -342,6 +484,7 @@ inline double append_turn(ContactPath& path, const Vector2& p, double from, doub
     };
     delta = clamp_offset(to) - clamp_offset(from);
   }
+  if (signed_turn != nullptr) *signed_turn = delta;
   const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(delta) / (0.5 * kPi))));
   for (int s = 1; s <= steps; ++s) {
     path.push_back({p, wrap_angle(from + delta * static_cast<double>(s) / steps)});
@@ -351,72 +494,58 @@ inline double append_turn(ContactPath& path, const Vector2& p, double from, doub
 
 }  // namespace detail
 
-/// DMG.SHORTESTPATH: the cheapest path from query.start to query.goal under the query's
-/// obstacles, with its angle sequence. Never throws for an unreachable goal (status kNoPath).
-/// @param workspace  resized to the graph on first use
-/// @param out        filled in; its vectors are reused (no allocation once they have grown)
-inline Status shortest_path(const Dmg& graph, const PathQuery& query, const PathOptions& options,
-                            DijkstraWorkspace& workspace, DmgPath& out) {
+namespace detail {
+
+inline void clear_path(DmgPath& out) noexcept {
   out.nodes.clear();
   out.waypoints.clear();
   out.cost = out.length = out.rotation = 0.0;
   out.obstacle_crossings = 0;
-  if (query.start >= graph.num_nodes() || query.goal >= graph.num_nodes() ||
-      !std::isfinite(query.start_theta) || !std::isfinite(query.goal_theta)) {
-    return out.status = Status::kInvalidInput;
+  out.blocked_turns = 0;
+}
+
+/// The edge joining nodes a and b (they are adjacent on a found path).
+inline std::uint32_t edge_between(const Dmg& graph, std::uint32_t a, std::uint32_t b) noexcept {
+  for (std::uint32_t arc = graph.arc_begin(a); arc < graph.arc_begin(a + 1); ++arc) {
+    // Parallel edges do not exist (one per node pair), so the first match is the edge.
+    if (graph.arc_head(arc) == b) return graph.arc_edge(arc);
   }
-  if (!workspace.fits(graph)) workspace.resize(graph);
-  const ObstacleSet* obstacles = query.obstacles;
-  DijkstraAccess::prepare_obstacles(graph, obstacles, workspace);
-  auto arc_cost = [&](std::uint32_t arc) {
-    const auto& st =
-        DijkstraAccess::edge_state(graph, graph.arc_edge(arc), obstacles, options, workspace);
-    return st.traversable ? st.cost : -1.0;
-  };
-  const Vector2 p_goal = graph.node(query.goal).p;
-  // Every edge costs at least its straight length, so |p_n - p_goal| is a consistent bound.
-  const bool found =
-      options.goal_directed
-          ? DijkstraAccess::run(graph, query.start, query.goal, workspace, arc_cost,
-                                [&](std::uint32_t n) { return (graph.node(n).p - p_goal).norm(); })
-          : DijkstraAccess::run(graph, query.start, query.goal, workspace, arc_cost);
-  if (!found) return out.status = Status::kNoPath;
-  // Reconstruct the node sequence (goal back to start), then reverse.
-  for (std::uint32_t n = query.goal;;) {
+  return 0;
+}
+
+/// Rebuilds the path to `goal` from the last search's predecessors and computes its angles:
+/// keep while allowed, else turn the least inside the current node's interval.
+inline void extract_path(const Dmg& graph, std::uint32_t start, double start_theta,
+                         std::uint32_t goal, double goal_theta, const PathOptions& options,
+                         DijkstraWorkspace& workspace, DmgPath& out) {
+  for (std::uint32_t n = goal;;) {  // goal back to start, then reverse
     out.nodes.push_back(n);
-    if (n == query.start) break;
+    if (n == start) break;
     const std::uint32_t arc = DijkstraAccess::pred_arc(workspace, n);
     const DmgEdge& e = graph.edge(graph.arc_edge(arc));
     n = (e.a == n) ? e.b : e.a;
   }
   std::reverse(out.nodes.begin(), out.nodes.end());
-  out.cost = workspace.distance(query.goal);
-  // Angles: keep while allowed, else turn the least inside the current node's interval.
-  double theta = query.start_theta;
+  out.cost = workspace.distance(goal);
+  double theta = start_theta;
   const DmgNode& first = graph.node(out.nodes.front());
   out.waypoints.push_back({first.p, wrap_angle(theta)});
+  const double half_step = 0.5 * kTwoPi / static_cast<double>(graph.options().angle_samples);
   for (std::size_t i = 0; i + 1 < out.nodes.size(); ++i) {
     const DmgNode& n = graph.node(out.nodes[i]);
     const DmgNode& m = graph.node(out.nodes[i + 1]);
-    std::uint32_t edge_id = 0;
-    for (std::uint32_t arc = graph.arc_begin(out.nodes[i]); arc < graph.arc_begin(out.nodes[i] + 1);
-         ++arc) {
-      if (graph.arc_head(arc) == out.nodes[i + 1]) {
-        edge_id = graph.arc_edge(arc);
-        // Parallel edges do not exist (one per node pair), so the first match is the edge.
-        break;
-      }
-    }
-    const auto& st = DijkstraAccess::edge_state(graph, edge_id, obstacles, options, workspace);
+    const std::uint32_t edge_id = edge_between(graph, out.nodes[i], out.nodes[i + 1]);
+    const auto& st = DijkstraAccess::edge_state(graph, edge_id, options, workspace);
     if (st.crosses) ++out.obstacle_crossings;
-    const AngleInterval allowed = detail::run_to_interval(graph, st.run);
-    const double half_step = 0.5 * kTwoPi / static_cast<double>(graph.options().angle_samples);
+    const AngleInterval allowed = run_to_interval(graph, st.run);
     if (!allowed.contains(theta, 1e-9)) {
       // The start angle may sit between samples: accept it within half a sample of the sweep.
       const bool near_start = i == 0 && allowed.contains(theta, half_step);
       if (!near_start) {
         const double target = allowed.nearest(theta);
-        out.rotation += detail::append_turn(out.waypoints, n.p, theta, target, n.angles);
+        double turn = 0.0;
+        out.rotation += append_turn(out.waypoints, n.p, theta, target, n.angles, &turn);
+        if (DijkstraAccess::turn_blocked(graph, workspace, n.p, theta, turn)) ++out.blocked_turns;
         theta = target;
       }
     }
@@ -424,9 +553,111 @@ inline Status shortest_path(const Dmg& graph, const PathQuery& query, const Path
     out.length += graph.edge(edge_id).length;
   }
   const DmgNode& last = graph.node(out.nodes.back());
-  const double goal = last.angles.nearest(query.goal_theta);
-  out.rotation += detail::append_turn(out.waypoints, last.p, theta, goal, last.angles);
-  return out.status = Status::kOk;
+  const double arrive = last.angles.nearest(goal_theta);
+  double turn = 0.0;
+  out.rotation += append_turn(out.waypoints, last.p, theta, arrive, last.angles, &turn);
+  if (DijkstraAccess::turn_blocked(graph, workspace, last.p, theta, turn)) ++out.blocked_turns;
+  out.status = Status::kOk;
+}
+
+}  // namespace detail
+
+/// DMG.SHORTESTPATH to several goals from one start under one set of obstacles: a single search
+/// that stops when every goal is settled (A* towards the nearest bound of any goal). out[i] is
+/// the path to goals[i], exactly as shortest_path() would return it (same costs and sizes).
+/// @param workspace  resized to the graph on first use
+/// @param out        `count` paths, filled in; their vectors are reused
+inline void shortest_paths(const Dmg& graph, const PathQuery& query, const PathGoal* goals,
+                           std::size_t count, const PathOptions& options,
+                           DijkstraWorkspace& workspace, DmgPath* out) {
+  constexpr std::size_t kMaxGoals = 8;
+  const std::size_t V = graph.num_nodes();
+  bool bad = query.start >= V || !std::isfinite(query.start_theta) || count > kMaxGoals ||
+             (query.forbidden != nullptr && query.forbidden->size() != V);
+  for (std::size_t i = 0; i < count; ++i) {
+    detail::clear_path(out[i]);
+    bad = bad || goals[i].node >= V || !std::isfinite(goals[i].theta);
+  }
+  if (bad) {
+    for (std::size_t i = 0; i < count; ++i) out[i].status = Status::kInvalidInput;
+    return;
+  }
+  if (count == 0) return;
+  if (!workspace.fits(graph)) workspace.resize(graph);
+  DijkstraAccess::prepare_obstacles(graph, query.obstacles, workspace);
+  // Goals that can be reached at all: same component, not forbidden (unless it is the start).
+  std::uint32_t live[kMaxGoals];
+  std::size_t num_live = 0;
+  const std::uint32_t component = graph.node(query.start).component;
+  for (std::size_t i = 0; i < count; ++i) {
+    out[i].status = Status::kNoPath;
+    const std::uint32_t g = goals[i].node;
+    const bool masked =
+        query.forbidden != nullptr && g != query.start && query.forbidden->forbidden(g);
+    if (graph.node(g).component != component || masked) continue;
+    bool dup = false;
+    for (std::size_t j = 0; j < num_live; ++j) dup = dup || live[j] == g;
+    if (!dup) live[num_live++] = g;
+  }
+  if (num_live == 0) return;
+  const NodeMask* forbidden = query.forbidden;
+  auto arc_cost = [&](std::uint32_t arc) {
+    if (forbidden != nullptr && forbidden->forbidden(graph.arc_head(arc))) return -1.0;
+    const auto& st = DijkstraAccess::edge_state(graph, graph.arc_edge(arc), options, workspace);
+    return st.traversable ? st.cost : -1.0;
+  };
+  std::size_t remaining = num_live;
+  auto stop = [&](std::uint32_t n) {
+    for (std::size_t j = 0; j < num_live; ++j) {
+      if (live[j] == n) return --remaining == 0;
+    }
+    return false;
+  };
+  if (options.goal_directed) {
+    // h(n) = min over goals of max(|p_n - p_goal|, landmark bound): consistent, as a minimum of
+    // maxima of consistent bounds.
+    const std::size_t L = Dmg::kLandmarks;
+    double goal_lm[kMaxGoals][Dmg::kLandmarks];
+    Vector2 goal_p[kMaxGoals];
+    for (std::size_t j = 0; j < num_live; ++j) {
+      const double* d = graph.landmark_distances(live[j]);
+      for (std::size_t l = 0; l < L; ++l) goal_lm[j][l] = d[l];
+      goal_p[j] = graph.node(live[j]).p;
+    }
+    auto h = [&](std::uint32_t n) {
+      const double* d = graph.landmark_distances(n);
+      const Vector2& p = graph.node(n).p;
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t j = 0; j < num_live; ++j) {
+        double b = (p - goal_p[j]).norm();
+        for (std::size_t l = 0; l < L; ++l) b = std::max(b, std::abs(d[l] - goal_lm[j][l]));
+        best = std::min(best, b);
+      }
+      return best;
+    };
+    DijkstraAccess::search(graph, query.start, workspace, arc_cost, h, stop);
+  } else {
+    DijkstraAccess::search(
+        graph, query.start, workspace, arc_cost, [](std::uint32_t) { return 0.0; }, stop);
+  }
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::uint32_t g = goals[i].node;
+    const bool masked = forbidden != nullptr && g != query.start && forbidden->forbidden(g);
+    if (masked || !workspace.settled(g)) continue;
+    detail::extract_path(graph, query.start, query.start_theta, g, goals[i].theta, options,
+                         workspace, out[i]);
+  }
+}
+
+/// DMG.SHORTESTPATH: the cheapest path from query.start to query.goal under the query's
+/// obstacles, with its angle sequence. Never throws for an unreachable goal (status kNoPath).
+/// @param workspace  resized to the graph on first use
+/// @param out        filled in; its vectors are reused (no allocation once they have grown)
+inline Status shortest_path(const Dmg& graph, const PathQuery& query, const PathOptions& options,
+                            DijkstraWorkspace& workspace, DmgPath& out) {
+  const PathGoal goal{query.goal, query.goal_theta};
+  shortest_paths(graph, query, &goal, 1, options, workspace, &out);
+  return out.status;
 }
 
 /// Plain single-source Dijkstra without obstacles over the whole graph (the benchmark's
@@ -435,8 +666,9 @@ inline void shortest_distances(const Dmg& graph, std::uint32_t source,
                                DijkstraWorkspace& workspace) {
   if (!workspace.fits(graph)) workspace.resize(graph);
   const double* w = graph.arc_weights().data();
-  DijkstraAccess::run(graph, source, std::numeric_limits<std::uint32_t>::max(), workspace,
-                      [w](std::uint32_t arc) { return w[arc]; });
+  DijkstraAccess::search(
+      graph, source, workspace, [w](std::uint32_t arc) { return w[arc]; },
+      [](std::uint32_t) { return 0.0; }, [](std::uint32_t) { return false; });
 }
 
 }  // namespace wrench_balancing::planning

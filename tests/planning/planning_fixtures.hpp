@@ -1,0 +1,22 @@
+#pragma once
+// Graphs shared by the planning tests (one test executable): each is built once, on first use,
+// and reused by every suite, since a DMG build dominates the tests' time in a Debug build.
+
+#include <wrench_balancing/model/gripper.hpp>
+#include <wrench_balancing/model/tray.hpp>
+#include <wrench_balancing/planning/dmg.hpp>
+
+namespace wrench_balancing::planning::testing {
+
+/// The paper's 300 x 200 mm tray for the YuMi gripper at 1 cm resolution, 72 angle samples.
+inline const Dmg& paper_tray_dmg_1cm() {
+  static const Dmg dmg = [] {
+    DmgOptions options;
+    options.resolution = 0.01;
+    return Dmg::build(model::TrayModel::paper_tray(), model::GripperModel::yumi_smart_gripper(),
+                      options);
+  }();
+  return dmg;
+}
+
+}  // namespace wrench_balancing::planning::testing
