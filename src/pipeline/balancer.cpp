@@ -89,7 +89,10 @@ ReturnType Balancer::stop() {
 }
 
 void Balancer::request_balance() noexcept {
-  if (state_ == BalancerState::kIdle) balance_requested_ = true;
+  if (state_ == BalancerState::kIdle) {
+    balance_requested_ = true;
+    corrective_requests_ = 0;
+  }
 }
 
 void Balancer::reset() noexcept {
@@ -249,6 +252,7 @@ void Balancer::tick() {
       if (options_.auto_rebalance && state_ != BalancerState::kEstimating) {
         balance_requested_ = true;
       }
+      corrective_requests_ = 0;
       if (state_ == BalancerState::kVerifying) load_changed_while_verifying_ = true;
       if (state_ == BalancerState::kEstimating) {  // start the window again on the new load
         f_com_mean_.clear(), f_e_mean_.clear(), tau_e_mean_.clear(), p_com_mean_.clear();
@@ -348,10 +352,30 @@ void Balancer::tick() {
           log_.record(now, EventKind::kComChange, "the load's weight changed during the move", -1,
                       weight_change);
           load_changed_while_verifying_ = true;
+          corrective_requests_ = 0;
+          estimator_.restart();
           if (options_.auto_rebalance) balance_requested_ = true;
+        }
+        // Beyond the paper: the move is verified against its prediction, not only measured.
+        const double predicted =
+            weighted_error(plan_->after.force_error, plan_->after.torque_error, options_);
+        const double measured =
+            weighted_error(report_.final_force_error, report_.final_torque_error, options_);
+        const bool mismatch = measured > predicted + options_.verify_error_tolerance;
+        if (mismatch && !load_changed_while_verifying_) {
+          log_.record(now, EventKind::kComChange, "the measured balance differs from the plan's",
+                      -1, measured - predicted);
+          estimator_.restart();
+          if (options_.auto_rebalance && corrective_requests_ < options_.max_corrective_requests) {
+            ++corrective_requests_;
+            balance_requested_ = true;
+          }
+        } else if (!mismatch && !load_changed_while_verifying_) {
+          corrective_requests_ = 0;
         }
         finish(BalanceOutcome::kBalanced,
                load_changed_while_verifying_ ? "executed; the load changed during the move"
+               : mismatch                    ? "executed; the result differs from the prediction"
                                              : "executed and verified",
                now);
       }

@@ -58,6 +58,13 @@ class ComEstimator {
     return result;
   }
 
+  /// The load may have changed in a way the detector could not see (e.g. found by comparing a
+  /// move's measured result with its prediction): forget the confidence and the reference.
+  void restart() noexcept {
+    filter_.restart_covariance();
+    detector_.reset();
+  }
+
   const ComKalmanFilter& filter() const noexcept { return filter_; }
   const ChangeDetector& detector() const noexcept { return detector_; }
   /// Number of detected load changes.

@@ -113,6 +113,14 @@ struct BalancerOptions {
   /// means the load changed during the move (re-balance when auto_rebalance) [N]; 0.1 N is
   /// 10 g, well above the F/T noise averaged over verify_time.
   double verify_weight_tolerance = 0.1;
+  /// After the move, a measured weighted error (force_weight |f_e| + torque_weight |tau_e|)
+  /// above the plan's prediction by more than this means the COM is not where the plan thought
+  /// (an object slid, or the estimate was off): the estimator restarts and, with auto_rebalance,
+  /// a corrective request follows. 0.1 is 0.1 N or 0.01 N m with the default weights.
+  double verify_error_tolerance = 0.1;
+  /// At most this many corrective requests in a row (a user request or a detected change
+  /// resets the count), so that a model error cannot make the arms move forever.
+  int max_corrective_requests = 2;
   double settle_time = 0.2;             ///< after a trajectory, wait for tracking at most [s]
   double settle_tolerance = 2e-3;       ///< tracking error that counts as settled [rad]
   double gripper_timeout = 2.0;         ///< a grip request must complete within [s]
@@ -226,6 +234,7 @@ class Balancer {
   bool balance_requested_ = false;
   bool load_changed_while_verifying_ = false;  ///< the verified errors belong to a new load
   double planned_weight_ = 0.0;                ///< |f_com| the executed plan was made for [N]
+  int corrective_requests_ = 0;                ///< in a row, see max_corrective_requests
   BalancerTelemetry telemetry_;
   BalanceReport report_;
   int completed_requests_ = 0;
