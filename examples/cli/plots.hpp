@@ -105,25 +105,35 @@ inline void plot_panel(io::SvgDocument& svg, double top, double h, double width,
   for (const auto& s : series) {
     for (double v : s.v) v_max = std::max(v_max, v);
   }
-  v_max *= 1.1;
+  // Round axes: the y step is 1, 2 or 5 times a power of ten, about a quarter of the range;
+  // the time step likewise about a fifth.
+  const auto nice_step = [](double range, double parts) {
+    const double raw = range / parts;
+    const double p10 = std::pow(10.0, std::floor(std::log10(raw)));
+    for (double m : {1.0, 2.0, 5.0}) {
+      if (m * p10 >= raw) return m * p10;
+    }
+    return 10.0 * p10;
+  };
+  const double v_step = nice_step(v_max * 1.05, 4.0);
+  v_max = v_step * std::ceil(v_max * 1.05 / v_step);
+  const double t_step = nice_step(std::max(t_max, 1e-9), 5.0);
   auto X = [&](double t) { return left + (right - left) * t / std::max(t_max, 1e-9); };
   auto Y = [&](double v) { return top + h - h * v / v_max; };
   svg.raw("<rect x=\"" + std::to_string(left) + "\" y=\"" + std::to_string(top) + "\" width=\"" +
           std::to_string(right - left) + "\" height=\"" + std::to_string(h) +
           "\" fill=\"none\" stroke=\"#999\"/>");
-  for (int i = 0; i <= 4; ++i) {
-    const double v = v_max * i / 4.0;
+  for (double v = 0.0; v <= v_max * (1.0 + 1e-9); v += v_step) {
     char buf[32];
-    std::snprintf(buf, sizeof buf, "%.3g", v);
+    std::snprintf(buf, sizeof buf, "%g", std::round(v / v_step) * v_step);
     svg.text_px(Vector2(left - 6, Y(v) + 4), buf, 10, "end");
   }
-  for (int i = 0; i <= 5; ++i) {
-    const double t = t_max * i / 5.0;
+  for (double t = 0.0; t <= t_max * (1.0 + 1e-9); t += t_step) {
     char buf[32];
-    std::snprintf(buf, sizeof buf, "%.1f", t);
+    std::snprintf(buf, sizeof buf, "%g", std::round(t / t_step) * t_step);
     svg.text_px(Vector2(X(t), top + h + 14), buf, 10, "middle");
   }
-  svg.text_px(Vector2(16, top + h / 2), ylabel, 12, "start");
+  svg.text_px(Vector2(left, top - 6), ylabel, 12, "start");  // above the panel, clear of ticks
   for (const auto& [t, kind] : markers) {  // 0: a slide starts (blue), 1: it ends (yellow)
     const std::string colour = kind == 0 ? "#1f77b4" : "#e6b800";
     svg.raw("<line x1=\"" + std::to_string(X(t)) + "\" y1=\"" + std::to_string(top) + "\" x2=\"" +

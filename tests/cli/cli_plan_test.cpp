@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/cli_runner.hpp"
+#include "support/xml_check.hpp"
 
 namespace wrench_balancing {
 namespace {
@@ -72,6 +73,7 @@ TEST(CliPlan, PlansToExplicitTargetsAndExportsTheGraph) {
   EXPECT_TRUE(graph.at("nodes")[0].at("angles").contains("width"));
   const std::string picture = read_file(svg);
   EXPECT_EQ(picture.rfind("<?xml", 0), 0u);
+  EXPECT_EQ(testing::xml_problem(picture), "");
   EXPECT_NE(picture.find("gripper 1"), std::string::npos);
 }
 

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/xml_check.hpp"
+
 namespace wrench_balancing::io {
 namespace {
 
@@ -20,6 +22,21 @@ TEST(SvgDocument, WritesShapesAndEscapesText) {
   EXPECT_NE(s.find("f_e &lt; 1 &amp; tau_e"), std::string::npos);
   EXPECT_NE(s.find("</svg>"), std::string::npos);
   EXPECT_THROW(svg.save("/nonexistent-dir/x.svg"), std::runtime_error);
+}
+
+TEST(SvgDocument, EveryPrimitiveGivesWellFormedXml) {
+  SvgDocument svg(200, 100, Vector2(0, 0), Vector2(2, 1));
+  const SvgStyle filled("#1f77b4", "#aec7e8", 2.0);
+  svg.polygon({{0, 0}, {1, 0}, {1, 1}}, filled);
+  svg.polyline({{0, 0}, {1, 0.5}, {2, 1}}, filled);  // a filled style: the line stays open
+  svg.line(Vector2(0, 0), Vector2(2, 1), filled);
+  svg.text(Vector2(0.5, 0.5), "a < b");
+  const std::string s = svg.str();
+  EXPECT_EQ(testing::xml_problem(s), "") << s;
+  EXPECT_NE(s.find("fill=\"none\""), std::string::npos);  // the polyline
+  // The checker itself catches what it is for.
+  EXPECT_NE(testing::xml_problem("<svg><a x=\"1\" x=\"2\"/></svg>"), "");
+  EXPECT_NE(testing::xml_problem("<svg><g></svg>"), "");
 }
 
 }  // namespace

@@ -56,8 +56,9 @@ class SvgDocument {
     body_ << "<polygon points=\"" << points_attr(points) << "\"" << style_attr(style) << "/>\n";
   }
   void polyline(const std::vector<Vector2>& points, const SvgStyle& style) {
-    body_ << "<polyline points=\"" << points_attr(points) << "\"" << style_attr(style)
-          << " fill=\"none\"/>\n";
+    SvgStyle open = style;  // a polyline is never filled
+    open.fill = "none";
+    body_ << "<polyline points=\"" << points_attr(points) << "\"" << style_attr(open) << "/>\n";
   }
   void line(const Vector2& a, const Vector2& b, const SvgStyle& style) {
     const Vector2 pa = to_px(a), pb = to_px(b);
