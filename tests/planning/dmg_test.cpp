@@ -237,13 +237,7 @@ TEST(Dmg, EdgesJoinNeighboursWithFeasibleSlides) {
 }
 
 TEST(Dmg, WallsAcrossTheBandSplitItIntoComponentsWithStableIds) {
-  model::TrayModel tray = model::TrayModel::paper_tray();
-  tray.features.push_back({"left wall",
-                           model::Polygon2::rectangle(-0.15, -0.005, -0.09, 0.005, "left wall"),
-                           model::TrayFace::kTop, 0.02});
-  tray.features.push_back({"right wall",
-                           model::Polygon2::rectangle(0.09, -0.005, 0.15, 0.005, "right wall"),
-                           model::TrayFace::kTop, 0.02});
+  const model::TrayModel tray = testing::walled_paper_tray();
   DmgOptions options;
   options.resolution = 0.01;
   const Dmg a = Dmg::build(tray, kGripper, options);

@@ -19,4 +19,17 @@ inline const Dmg& paper_tray_dmg_1cm() {
   return dmg;
 }
 
+/// The paper tray with two 2 cm walls on the top face across the edge band at y = 0, from each
+/// short end inwards: they cut the band into separate components.
+inline model::TrayModel walled_paper_tray() {
+  model::TrayModel tray = model::TrayModel::paper_tray();
+  tray.features.push_back({"left wall",
+                           model::Polygon2::rectangle(-0.15, -0.005, -0.09, 0.005, "left wall"),
+                           model::TrayFace::kTop, 0.02});
+  tray.features.push_back({"right wall",
+                           model::Polygon2::rectangle(0.09, -0.005, 0.15, 0.005, "right wall"),
+                           model::TrayFace::kTop, 0.02});
+  return tray;
+}
+
 }  // namespace wrench_balancing::planning::testing
