@@ -8,14 +8,16 @@
 /// finger joints, from p - finger_length u back to p - (finger_length + palm_length) u,
 /// palm_width wide. A slide of the gripper at fixed theta from p_a to p_b sweeps the convex hull
 /// of the shape at both ends.
+///
+/// The allocation-free shape tests stay inline: the DMG build and every query run them per angle
+/// sample in their inner loops. gripper_footprint(), distance() and the PreparedPolygon
+/// constructor are compiled (src/planning/footprint.cpp).
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
 #include <limits>
-#include <utility>
-#include <vector>
 
 #include <wrench_balancing/core/types.hpp>
 #include <wrench_balancing/model/gripper.hpp>
@@ -241,6 +243,10 @@ ConvexRegion minkowski_sum(const PolyA& a, std::size_t na, const PolyB& b,
   return out;
 }
 
+// The DMG and its queries sum ConvexShape vertex arrays only: compiled once in footprint.cpp.
+extern template ConvexRegion minkowski_sum(const std::array<Vector2, 8>&, std::size_t,
+                                           const std::array<Vector2, 8>&, std::size_t) noexcept;
+
 /// A polygon prepared for repeated tests against convex shapes: its bounding box and, when it is
 /// convex with at most 8 vertices, a ConvexShape copy for the separating-axis test.
 struct PreparedPolygon {
@@ -250,13 +256,8 @@ struct PreparedPolygon {
   bool use_convex = false;
 
   PreparedPolygon() = default;
-  explicit PreparedPolygon(model::Polygon2 p) : polygon(std::move(p)), bounds(aabb_of(polygon)) {
-    if (polygon.size() <= 8 && polygon.is_convex()) {
-      use_convex = true;
-      convex.n = polygon.size();
-      for (std::size_t i = 0; i < convex.n; ++i) convex.v[i] = polygon.vertex(i);
-    }
-  }
+  /// Prepares `p`: its bounding box and, when it qualifies, its convex copy.
+  explicit PreparedPolygon(model::Polygon2 p);
   /// True when the shape touches the polygon.
   bool touches(const ConvexShape& s, const Aabb& s_bounds) const noexcept {
     if (!s_bounds.overlaps(bounds)) return false;
@@ -266,32 +267,11 @@ struct PreparedPolygon {
 
 /// The gripper's whole footprint (finger body and palm) at a grasp, grown by `clearance` [m] on
 /// every side: what a holding gripper occupies, for ADDGRIPPEROBSTACLE of Algorithm 1.
-inline std::array<model::Polygon2, 2> gripper_footprint(const model::GripperModel& g,
-                                                        const Vector2& p, double theta,
-                                                        double clearance = 0.0) {
-  const Vector2 u(std::cos(theta), std::sin(theta));
-  const Vector2 finger_centre = p - 0.5 * g.finger_length * u;
-  const Vector2 palm_centre = p - (g.finger_length + 0.5 * g.palm_length) * u;
-  return {model::Polygon2::oriented_rectangle(finger_centre, g.finger_length + 2.0 * clearance,
-                                              g.finger_width + 2.0 * clearance, theta,
-                                              "gripper finger footprint"),
-          model::Polygon2::oriented_rectangle(palm_centre, g.palm_length + 2.0 * clearance,
-                                              g.palm_width + 2.0 * clearance, theta,
-                                              "gripper palm footprint")};
-}
+std::array<model::Polygon2, 2> gripper_footprint(const model::GripperModel& g, const Vector2& p,
+                                                 double theta, double clearance = 0.0);
 
 /// Distance between a convex shape and a polygon's boundary when they do not intersect [m]
 /// (0 when they do).
-inline double distance(const ConvexShape& s, const model::Polygon2& polygon) noexcept {
-  if (intersects(s, polygon)) return 0.0;
-  double d = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < s.n; ++i) {
-    d = std::min(d, polygon.distance_to_boundary(s.v[i]));
-    for (std::size_t j = 0; j < polygon.size(); ++j) {
-      d = std::min(d, model::distance_to_segment(polygon.vertex(j), s.v[i], s.v[(i + 1) % s.n]));
-    }
-  }
-  return d;
-}
+double distance(const ConvexShape& s, const model::Polygon2& polygon) noexcept;
 
 }  // namespace wrench_balancing::planning

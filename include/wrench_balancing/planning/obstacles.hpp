@@ -8,13 +8,10 @@
 /// footprint overhangs the tray (conservative: a low object under a raised palm still counts).
 /// The obstacle set is passed to each query; the graph itself is never modified.
 
-#include <algorithm>
-#include <cmath>
 #include <cstddef>
 #include <string>
 #include <vector>
 
-#include <wrench_balancing/core/assert.hpp>
 #include <wrench_balancing/core/types.hpp>
 #include <wrench_balancing/model/gripper.hpp>
 #include <wrench_balancing/model/polygon.hpp>
@@ -44,15 +41,7 @@ enum class ObstaclePolicy {
 class ObstacleSet {
  public:
   /// Adds an arbitrary footprint [m].
-  void add(std::string name, ObstacleKind kind, model::Polygon2 footprint) {
-    Obstacle o;
-    o.name = std::move(name);
-    o.kind = kind;
-    o.bounds = aabb_of(footprint);
-    o.prepared = PreparedPolygon(footprint);
-    o.footprint = std::move(footprint);
-    obstacles_.push_back(std::move(o));
-  }
+  void add(std::string name, ObstacleKind kind, model::Polygon2 footprint);
   /// Adds an object standing on the tray's top face.
   void add_object(const model::PlacedObject& object) {
     add(object.name, ObstacleKind::kObject, object.footprint);
@@ -62,23 +51,11 @@ class ObstacleSet {
   }
   /// ADDGRIPPEROBSTACLE: the holding gripper's finger body and palm at grasp (p, theta), grown
   /// by `clearance` [m].
+  /// @throws std::invalid_argument for a negative or non-finite clearance.
   void add_gripper(const model::GripperModel& gripper, const Vector2& p, double theta,
-                   double clearance = 0.0) {
-    if (!(clearance >= 0.0) || !std::isfinite(clearance)) {
-      throw_invalid_argument("ObstacleSet::add_gripper", "clearance", clearance,
-                             "must be non-negative and finite");
-    }
-    const auto shapes = gripper_footprint(gripper, p, theta, clearance);
-    add("gripper finger", ObstacleKind::kGripper, shapes[0]);
-    add("gripper palm", ObstacleKind::kGripper, shapes[1]);
-  }
+                   double clearance = 0.0);
   /// REMOVEGRIPPEROBSTACLE: drops every gripper obstacle, keeps the objects.
-  void remove_grippers() {
-    obstacles_.erase(
-        std::remove_if(obstacles_.begin(), obstacles_.end(),
-                       [](const Obstacle& o) { return o.kind == ObstacleKind::kGripper; }),
-        obstacles_.end());
-  }
+  void remove_grippers();
 
   std::size_t size() const noexcept { return obstacles_.size(); }
   bool empty() const noexcept { return obstacles_.empty(); }

@@ -1,0 +1,428 @@
+#include <wrench_balancing/planning/in_hand_planner.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <sstream>
+
+#include <wrench_balancing/core/angles.hpp>
+#include <wrench_balancing/core/assert.hpp>
+#include <wrench_balancing/model/wrench_model.hpp>
+#include <wrench_balancing/planning/footprint.hpp>
+
+namespace wrench_balancing::planning {
+
+void PlannerOptions::validate() const {
+  path.validate();
+  if (!(gripper_clearance >= 0.0) || !std::isfinite(gripper_clearance)) {
+    throw_invalid_argument("PlannerOptions", "gripper_clearance", gripper_clearance,
+                           "must be non-negative and finite");
+  }
+  for (int i = 0; i < 2; ++i) {
+    const auto idx = static_cast<std::size_t>(i);
+    const std::string arm = "[" + std::to_string(i) + "]";
+    if (!(limits.max_force[idx] > 0.0)) {
+      throw_invalid_argument("PlannerOptions", "limits.max_force" + arm, limits.max_force[idx],
+                             "must be positive");
+    }
+    if (!(limits.carried_force[idx] >= 0.0) || !std::isfinite(limits.carried_force[idx])) {
+      throw_invalid_argument("PlannerOptions", "limits.carried_force" + arm,
+                             limits.carried_force[idx], "must be non-negative and finite");
+    }
+    if (!(limits.max_torque[idx] > 0.0)) {
+      throw_invalid_argument("PlannerOptions", "limits.max_torque" + arm, limits.max_torque[idx],
+                             "must be positive");
+    }
+  }
+}
+
+namespace {
+
+using detail::arm_index;
+
+/// First-leg paths per [arm][target index: 0 = p1*, 1 = p2*].
+using FirstLegs = std::array<std::array<DmgPath, 2>, 2>;
+/// Bounding boxes of each arm's footprint (finger body, palm) at its start grasp, per [arm].
+using StartBoxes = std::array<std::array<Aabb, 2>, 2>;
+
+std::string describe_leg(int arm, std::uint32_t from, std::uint32_t to, Status s,
+                         bool goal_forbidden = false) {
+  std::ostringstream m;
+  m << "arm " << arm + 1 << " node " << from << " -> " << to << ": " << to_string(s);
+  if (goal_forbidden) m << " (goal node forbidden for this arm)";
+  return m.str();
+}
+
+/// Loads along a candidate's sequence (mover slides, holder fixed), eq. (2) and (6).
+void predict_loads(const InHandProblem& problem, const LoadLimits& limits, InHandCandidate& c) {
+  c.peak_force = {0.0, 0.0};
+  c.peak_torque = {0.0, 0.0};
+  c.within_limits = true;
+  std::array<Vector2, 2> p{problem.start[0].p, problem.start[1].p};
+  bool degenerate = false;
+  auto check = [&]() {
+    const model::WrenchModelResult r =
+        model::evaluate(Vector3(p[0].x(), p[0].y(), 0.0), Vector3(p[1].x(), p[1].y(), 0.0),
+                        problem.p_com, problem.f_com);
+    if (r.status != Status::kOk) {
+      degenerate = true;
+      return;
+    }
+    const double f[2] = {r.quantities.f1.norm(), r.quantities.f2.norm()};      // eq. (2)
+    const double t[2] = {r.quantities.tau1.norm(), r.quantities.tau2.norm()};  // eq. (6)
+    for (std::size_t i = 0; i < 2; ++i) {
+      c.peak_force[i] = std::max(c.peak_force[i], f[i] + limits.carried_force[i]);
+      c.peak_torque[i] = std::max(c.peak_torque[i], t[i]);
+    }
+  };
+  check();
+  for (Arm mover : c.order) {
+    const auto i = static_cast<std::size_t>(arm_index(mover));
+    for (const ContactWaypoint& w : c.paths[i].waypoints) {
+      p[i] = w.p_T;
+      check();
+    }
+  }
+  c.peak_utilisation = 0.0;
+  for (std::size_t i = 0; i < 2; ++i) {
+    if (c.peak_force[i] > limits.max_force[i] || c.peak_torque[i] > limits.max_torque[i]) {
+      c.within_limits = false;
+    }
+    c.peak_utilisation = std::max(c.peak_utilisation, c.peak_force[i] / limits.max_force[i]);
+  }
+  if (degenerate) {
+    c.within_limits = false;
+    c.peak_utilisation = std::numeric_limits<double>::infinity();
+  }
+}
+
+/// Checks the input of Algorithm 1 (finite grasps, targets, load; mask sizes). On failure sets
+/// plan.status = kInvalidInput with a message and returns false.
+bool check_problem(const Dmg& dmg, const InHandProblem& problem, const PlannerOptions& options,
+                   InHandPlan& plan) {
+  for (int i = 0; i < 2; ++i) {
+    const auto idx = static_cast<std::size_t>(i);
+    if (!problem.start[idx].p.allFinite() || !std::isfinite(problem.start[idx].theta) ||
+        !problem.targets[idx].allFinite()) {
+      plan.status = Status::kInvalidInput;
+      plan.message = "arm " + std::to_string(i + 1) + ": start grasp or target is NaN/Inf";
+      return false;
+    }
+  }
+  if (options.mode == OrderingMode::kLoadAware &&
+      (!problem.p_com.allFinite() || !problem.f_com.allFinite())) {
+    plan.status = Status::kInvalidInput;
+    plan.message = "load-aware ordering needs a finite p_com and f_com";
+    return false;
+  }
+  for (std::size_t i = 0; i < 2; ++i) {
+    const NodeMask* mask = problem.forbidden[i];
+    if (mask != nullptr && mask->size() != dmg.num_nodes()) {
+      std::ostringstream m;
+      m << "forbidden[" << i << "] covers " << mask->size() << " nodes, the DMG has "
+        << dmg.num_nodes();
+      plan.status = Status::kInvalidInput;
+      plan.message = m.str();
+      return false;
+    }
+  }
+  return true;
+}
+
+/// The nodes of Algorithm 1's input: n1, n2 (the current grasps) into plan.starts and n1*, n2*
+/// (the targets p1*, p2*) into target_nodes, each within `search` [m]. On failure sets
+/// plan.status = kInfeasible with a message and returns false.
+bool locate_nodes(const Dmg& dmg, const InHandProblem& problem, double search, InHandPlan& plan,
+                  std::array<NodeGrasp, 2>& target_nodes) {
+  // n1, n2: the current grasps' nodes.
+  for (std::size_t i = 0; i < 2; ++i) {
+    plan.starts[i] = locate_grasp(dmg, problem.start[i], search);
+    if (plan.starts[i].status != Status::kOk) {
+      std::ostringstream m;
+      m << "arm " << i + 1 << " start grasp p = (" << problem.start[i].p.x() << ", "
+        << problem.start[i].p.y() << ") m, theta = " << rad_to_deg(problem.start[i].theta)
+        << " deg is not a DMG node within " << search << " m";
+      plan.status = Status::kInfeasible;
+      plan.message = m.str();
+      return false;
+    }
+  }
+  // n1*, n2*: target nodes and angles for p1*, p2*.
+  for (std::size_t i = 0; i < 2; ++i) {
+    target_nodes[i] = select_target(dmg, problem.targets[i], search);
+    if (target_nodes[i].status != Status::kOk) {
+      std::ostringstream m;
+      m << "target p" << i + 1 << "* = (" << problem.targets[i].x() << ", "
+        << problem.targets[i].y() << ") m has no DMG node within " << search << " m";
+      plan.status = Status::kInfeasible;
+      plan.message = m.str();
+      return false;
+    }
+  }
+  return true;
+}
+
+/// DMG.SHORTESTPATH's query for `arm` from its start node to `goal` under `obstacles`.
+PathQuery make_query(const InHandProblem& problem, const std::array<NodeGrasp, 2>& starts,
+                     const ObstacleSet& obstacles, std::size_t arm, const NodeGrasp& goal) {
+  PathQuery q;
+  q.start = starts[arm].node;
+  q.start_theta = starts[arm].theta;
+  q.goal = goal.node;
+  q.goal_theta = goal.theta;
+  q.obstacles = &obstacles;
+  q.forbidden = problem.forbidden[arm];
+  return q;
+}
+
+/// The four candidates of the two ORDEREDPATHS calls: k = 0, 1 the targets as given (n1 -> n1*,
+/// n2 -> n2*) in the orders 1-2 and 2-1; k = 2, 3 the targets swapped, in the same orders.
+void set_up_candidates(const std::array<NodeGrasp, 2>& target_nodes, InHandPlan& plan) {
+  for (int k = 0; k < 4; ++k) {
+    InHandCandidate& c = plan.candidates[static_cast<std::size_t>(k)];
+    c.swapped_targets = k >= 2;
+    c.order = (k % 2 == 0) ? std::array<Arm, 2>{Arm::kFirst, Arm::kSecond}
+                           : std::array<Arm, 2>{Arm::kSecond, Arm::kFirst};
+    c.goals[0] = target_nodes[c.swapped_targets ? 1 : 0];
+    c.goals[1] = target_nodes[c.swapped_targets ? 0 : 1];
+  }
+}
+
+/// Bounding boxes of each arm's footprint at its start grasp (for the reuse test of second_leg).
+StartBoxes start_footprint_boxes(const Dmg& dmg, const InHandProblem& problem,
+                                 const PlannerOptions& options) {
+  StartBoxes start_boxes;
+  for (std::size_t arm = 0; arm < 2; ++arm) {
+    const auto shapes = gripper_footprint(dmg.gripper(), problem.start[arm].p,
+                                          problem.start[arm].theta, options.gripper_clearance);
+    start_boxes[arm] = {aabb_of(shapes[0]), aabb_of(shapes[1])};
+  }
+  return start_boxes;
+}
+
+/// PATHSDMG, first leg, for each mover n and each target: DMG.ADDGRIPPEROBSTACLE(m_start);
+/// path_n <- DMG.SHORTESTPATH(n_start, n_goal); DMG.REMOVEGRIPPEROBSTACLE(). The eight legs of
+/// Algorithm 1 are four (arm, target) pairs, each searched once here as a first leg; the edges
+/// each search evaluated are kept in ws.evaluated for second_leg().
+void first_legs(const Dmg& dmg, const InHandProblem& problem, const PlannerOptions& options,
+                const std::array<NodeGrasp, 2>& starts,
+                const std::array<NodeGrasp, 2>& target_nodes, InHandWorkspace& ws,
+                FirstLegs& first_leg) {
+  for (std::size_t n = 0; n < 2; ++n) {
+    const std::size_t m = 1 - n;
+    ws.obstacles.add_gripper(dmg.gripper(), problem.start[m].p, problem.start[m].theta,
+                             options.gripper_clearance);  // ADDGRIPPEROBSTACLE(m_start)
+    for (std::size_t t = 0; t < 2; ++t) {
+      shortest_path(dmg, make_query(problem, starts, ws.obstacles, n, target_nodes[t]),
+                    options.path, ws.dijkstra, first_leg[n][t]);
+      const auto& seen = ws.dijkstra.evaluated_edges();
+      ws.evaluated[n][t].assign(seen.begin(), seen.end());
+    }
+    ws.obstacles.remove_grippers();  // REMOVEGRIPPEROBSTACLE()
+  }
+}
+
+/// PATHSDMG, second leg, of candidate c (mover n = c.order[0], then m): the mover's path is its
+/// first leg; then DMG.ADDGRIPPEROBSTACLE(n_goal); path_m <- DMG.SHORTESTPATH(m_start, m_goal);
+/// DMG.REMOVEGRIPPEROBSTACLE(). A search depends on the obstacles only through the states of the
+/// edges it evaluated; when none of the edges m's first-leg search evaluated comes near either
+/// footprint of n (at its start or at its goal), both obstacle sets give them the same states,
+/// the second-leg search would run identically, and m's first-leg path is reused (exact, not
+/// approximate). Otherwise the second leg is searched on its own.
+void second_leg(const Dmg& dmg, const InHandProblem& problem, const PlannerOptions& options,
+                const std::array<NodeGrasp, 2>& starts, const FirstLegs& first_leg,
+                const StartBoxes& start_boxes, InHandWorkspace& ws, InHandCandidate& c) {
+  const auto n = static_cast<std::size_t>(arm_index(c.order[0]));
+  const auto m = static_cast<std::size_t>(arm_index(c.order[1]));
+  const std::size_t target_n = c.swapped_targets ? 1 - n : n;  // index of n's target p*
+  const std::size_t target_m = 1 - target_n;
+  c.paths[n] = first_leg[n][target_n];
+  const Vector2 n_goal_p =
+      options.exact_endpoints ? problem.targets[target_n] : dmg.node(c.goals[n].node).p;
+  const auto shapes =
+      gripper_footprint(dmg.gripper(), n_goal_p, c.goals[n].theta, options.gripper_clearance);
+  const Aabb boxes[4] = {start_boxes[n][0], start_boxes[n][1], aabb_of(shapes[0]),
+                         aabb_of(shapes[1])};
+  bool independent = true;
+  for (std::uint32_t e : ws.evaluated[m][target_m]) {
+    const Aabb& eb = dmg.edge(e).bounds;
+    for (const Aabb& box : boxes) independent = independent && !eb.overlaps(box);
+    if (!independent) break;
+  }
+  if (independent) {
+    c.paths[m] = first_leg[m][target_m];
+    return;
+  }
+  ws.obstacles.add(std::string("gripper finger"), ObstacleKind::kGripper, shapes[0]);
+  ws.obstacles.add(std::string("gripper palm"), ObstacleKind::kGripper, shapes[1]);
+  // ADDGRIPPEROBSTACLE(n_goal) above; now the second leg on its own.
+  shortest_path(dmg, make_query(problem, starts, ws.obstacles, m, c.goals[m]), options.path,
+                ws.dijkstra, c.paths[m]);
+  ws.obstacles.remove_grippers();  // REMOVEGRIPPEROBSTACLE()
+}
+
+/// The measure ORDEREDPATHS and the outer step compare, path_a.SIZE + path_b.SIZE (or the sum of
+/// the costs, PathMeasure::kCost), of every candidate with both legs, and its predicted loads.
+void measure_candidates(const InHandProblem& problem, const PlannerOptions& options,
+                        InHandPlan& plan) {
+  for (InHandCandidate& c : plan.candidates) {
+    c.paths_valid = c.paths[0].ok() && c.paths[1].ok();
+    if (!c.paths_valid) continue;
+    c.measure = options.measure == PathMeasure::kNodeCount
+                    ? static_cast<double>(c.paths[0].size() + c.paths[1].size())
+                    : c.paths[0].cost + c.paths[1].cost;
+    predict_loads(problem, options.limits, c);
+  }
+}
+
+/// The comparison of Algorithm 1's "if path_x.SIZE + path_y.SIZE < ..." with null paths skipped:
+/// pick(x, y) returns x if x's measure is smaller, else y. Candidates without both legs are out
+/// of play; load-aware, so are those over a limit and those above the lowest peak utilisation.
+class CandidateComparison {
+ public:
+  CandidateComparison(const InHandPlan& plan, OrderingMode mode) : plan_(plan), mode_(mode) {
+    if (mode_ == OrderingMode::kLoadAware) {
+      for (int k = 0; k < 4; ++k) {
+        if (eligible(k)) best_peak_ = std::min(best_peak_, candidate(k).peak_utilisation);
+      }
+    }
+  }
+
+  /// Costs of equally long paths differ by rounding only: measures within 1e-9 are a tie (y).
+  int pick(int x, int y) const {
+    if (!in_play(x)) return in_play(y) ? y : -1;
+    if (!in_play(y)) return x;
+    return candidate(x).measure < candidate(y).measure - 1e-9 ? x : y;
+  }
+
+ private:
+  const InHandCandidate& candidate(int k) const {
+    return plan_.candidates[static_cast<std::size_t>(k)];
+  }
+  bool eligible(int k) const {
+    const InHandCandidate& c = candidate(k);
+    return c.paths_valid && (mode_ == OrderingMode::kPaper || c.within_limits);
+  }
+  bool in_play(int k) const {
+    if (k < 0 || !eligible(k)) return false;
+    return mode_ == OrderingMode::kPaper || candidate(k).peak_utilisation <= best_peak_ + 1e-9;
+  }
+
+  const InHandPlan& plan_;
+  OrderingMode mode_;
+  double best_peak_ = std::numeric_limits<double>::infinity();
+};
+
+/// ORDEREDPATHS(n1^s, n2^s, n1^g, n2^g) of one assignment of targets: of the candidates moving
+/// arm 1 first (order^1) and arm 2 first (order^2), the one with the smaller measure.
+int ordered_paths(const CandidateComparison& compare, int order_12, int order_21) {
+  return compare.pick(order_12, order_21);
+}
+
+/// The outer step of Algorithm 1: ORDEREDPATHS for the targets as given (path_a, path_b) and
+/// swapped (path_c, path_d), then the assignment with the smaller measure. Returns the chosen
+/// candidate's index, or -1 when none is in play.
+int choose_candidate(const InHandPlan& plan, OrderingMode mode) {
+  const CandidateComparison compare(plan, mode);
+  const int ab = ordered_paths(compare, 0, 1);  // ORDEREDPATHS(n1, n2, n1*, n2*)
+  const int cd = ordered_paths(compare, 2, 3);  // ORDEREDPATHS(n1, n2, n2*, n1*)
+  return compare.pick(ab, cd);
+}
+
+/// No candidate chosen: status kLimitViolation when some candidate had both legs (so all of
+/// those overload an arm), else kNoPath; the message names each candidate's failed legs or loads.
+void report_failure(const InHandProblem& problem, InHandPlan& plan) {
+  bool any_paths = false;
+  std::ostringstream m;
+  for (int k = 0; k < 4; ++k) {
+    const InHandCandidate& c = plan.candidates[static_cast<std::size_t>(k)];
+    any_paths = any_paths || c.paths_valid;
+    m << (k > 0 ? "; " : "") << (c.swapped_targets ? "swapped" : "direct") << " targets, order "
+      << arm_index(c.order[0]) + 1 << "-" << arm_index(c.order[1]) + 1 << ": ";
+    if (!c.paths_valid) {
+      bool first = true;
+      for (Arm a : c.order) {
+        const auto i = static_cast<std::size_t>(arm_index(a));
+        if (!c.paths[i].ok()) {
+          m << (first ? "" : ", ")
+            << describe_leg(
+                   static_cast<int>(i), plan.starts[i].node, c.goals[i].node, c.paths[i].status,
+                   problem.forbidden[i] != nullptr && c.goals[i].node != plan.starts[i].node &&
+                       problem.forbidden[i]->forbidden(c.goals[i].node));
+          first = false;
+        }
+      }
+    } else {
+      m << "load " << c.peak_force[0] << " N / " << c.peak_force[1] << " N, torque "
+        << c.peak_torque[0] << " / " << c.peak_torque[1] << " N m exceeds the limits";
+    }
+  }
+  plan.status = any_paths ? Status::kLimitViolation : Status::kNoPath;
+  plan.message = m.str();
+}
+
+/// Algorithm 1's output from the chosen candidate: path_1*, path_2* and the order, and the
+/// contact paths for the motion layer (with the exact start grasp and target p* when asked).
+void take_chosen(const InHandProblem& problem, const PlannerOptions& options, InHandPlan& plan) {
+  const InHandCandidate& best = plan.candidates[static_cast<std::size_t>(plan.chosen)];
+  plan.status = Status::kOk;
+  plan.order = best.order;
+  plan.paths = best.paths;
+  plan.goals = best.goals;
+  plan.swapped_targets = best.swapped_targets;
+  plan.peak_force = best.peak_force;
+  plan.peak_torque = best.peak_torque;
+  for (std::size_t i = 0; i < 2; ++i) {
+    ContactPath& cp = plan.contact_paths[i];
+    cp.clear();
+    if (options.exact_endpoints) {
+      const ContactWaypoint& w0 = best.paths[i].waypoints.front();
+      if ((w0.p_T - problem.start[i].p).norm() > 1e-12) {
+        cp.push_back({problem.start[i].p, plan.starts[i].theta});
+      }
+    }
+    cp.insert(cp.end(), best.paths[i].waypoints.begin(), best.paths[i].waypoints.end());
+    if (options.exact_endpoints) {
+      const Vector2 p_star = problem.targets[best.swapped_targets ? 1 - i : i];
+      if ((cp.back().p_T - p_star).norm() > 1e-12) cp.push_back({p_star, cp.back().theta});
+    }
+  }
+}
+
+}  // namespace
+
+InHandPlan find_in_hand_paths(const Dmg& dmg, const InHandProblem& problem,
+                              const PlannerOptions& options, InHandWorkspace& ws) {
+  options.validate();
+  InHandPlan plan;
+  if (!check_problem(dmg, problem, options, plan)) return plan;
+  const double search = options.grasp_search_distance > 0.0 ? options.grasp_search_distance
+                                                            : 1.5 * dmg.options().resolution;
+  std::array<NodeGrasp, 2> target_nodes;
+  if (!locate_nodes(dmg, problem, search, plan, target_nodes)) return plan;
+  ws.obstacles = ObstacleSet{};
+  if (problem.objects != nullptr) {
+    for (const Obstacle& o : problem.objects->obstacles()) {
+      ws.obstacles.add(o.name, o.kind, o.footprint);
+    }
+  }
+  set_up_candidates(target_nodes, plan);
+  // PATHSDMG(n_start, n_goal, m_start, m_goal) for mover arm n and holder arm m, for all four
+  // candidates: four first-leg searches, then each candidate's second leg.
+  const StartBoxes start_boxes = start_footprint_boxes(dmg, problem, options);
+  FirstLegs first_leg;
+  first_legs(dmg, problem, options, plan.starts, target_nodes, ws, first_leg);
+  for (InHandCandidate& c : plan.candidates) {
+    second_leg(dmg, problem, options, plan.starts, first_leg, start_boxes, ws, c);
+  }
+  measure_candidates(problem, options, plan);
+  plan.chosen = choose_candidate(plan, options.mode);
+  if (plan.chosen < 0) {
+    report_failure(problem, plan);
+    return plan;
+  }
+  take_chosen(problem, options, plan);
+  return plan;
+}
+
+}  // namespace wrench_balancing::planning
