@@ -15,15 +15,8 @@
 /// so equal inputs give equal outputs unless the wall-clock time budget runs out first (set
 /// time_budget = 0 to rely on max_attempts alone).
 
-#include <algorithm>
-#include <chrono>
-#include <cmath>
 #include <cstdint>
-#include <limits>
-#include <optional>
 #include <random>
-
-#include <Eigen/Cholesky>
 
 #include <wrench_balancing/core/status.hpp>
 #include <wrench_balancing/motion/yumi_model.hpp>
@@ -42,28 +35,7 @@ struct IkOptions {
   double limit_gain = 0.05;       ///< null-space push away from the joint limits
   std::uint32_t seed = 1;         ///< restarts' random seed
   /// Throws std::invalid_argument naming the bad field.
-  void validate() const {
-    auto positive = [](const char* field, double v) {
-      if (!(v > 0.0) || !std::isfinite(v)) {
-        throw_invalid_argument("IkOptions", field, v, "must be positive and finite");
-      }
-    };
-    positive("tolerance", tolerance);
-    positive("initial_damping", initial_damping);
-    positive("max_step", max_step);
-    if (!(time_budget >= 0.0) || !std::isfinite(time_budget)) {
-      throw_invalid_argument("IkOptions", "time_budget", time_budget, "must be >= 0 and finite");
-    }
-    if (max_attempts < 1)
-      throw_invalid_argument("IkOptions", "max_attempts", max_attempts, "must be >= 1");
-    if (max_iterations < 1) {
-      throw_invalid_argument("IkOptions", "max_iterations", max_iterations, "must be >= 1");
-    }
-    if (!(posture_gain >= 0.0) || !(limit_gain >= 0.0)) {
-      throw_invalid_argument("IkOptions", "posture_gain/limit_gain", posture_gain,
-                             "must be non-negative");
-    }
-  }
+  void validate() const;
 };
 
 /// Result of one IK solve. q is meaningful only when status == kOk.
@@ -79,13 +51,7 @@ struct IkResult {
 /// IK for one arm. Holds a reference to the chain (which must outlive the solver) and options.
 class IkSolver {
  public:
-  explicit IkSolver(const ArmChain& chain, const IkOptions& options = {})
-      : chain_(&chain), options_(options) {
-    options_.validate();
-    const JointVector mid = 0.5 * (chain.lower_limits() + chain.upper_limits());
-    half_range_inv_ = (0.5 * (chain.upper_limits() - chain.lower_limits())).cwiseInverse();
-    mid_ = mid;
-  }
+  explicit IkSolver(const ArmChain& chain, const IkOptions& options = {});
 
   const ArmChain& chain() const noexcept { return *chain_; }
   const IkOptions& options() const noexcept { return options_; }
@@ -102,119 +68,15 @@ class IkSolver {
 
   /// Solves X_B_Tip(q) = X_B_target from q_seed; the null space pulls toward q_preferred.
   IkResult solve(const RigidTransform& X_B_target, const JointVector& q_seed,
-                 const JointVector& q_preferred) const noexcept {
-    IkResult result;
-    if (!X_B_target.matrix().allFinite() || !q_seed.allFinite() || !q_preferred.allFinite()) {
-      result.status = Status::kInvalidInput;
-      return result;
-    }
-    using Clock = std::chrono::steady_clock;
-    const auto start = Clock::now();
-    const bool timed = options_.time_budget > 0.0;
-    const auto deadline =
-        start + std::chrono::duration_cast<Clock::duration>(
-                    std::chrono::duration<double>(timed ? options_.time_budget : 0.0));
-    // Seeded lazily: constructing a std::mt19937 costs about as much as a warm solve.
-    std::optional<std::mt19937> rng;
-    double best = std::numeric_limits<double>::infinity();
-    JointVector q_start = chain_->clamp(q_seed);
-    for (int attempt = 0; attempt < options_.max_attempts; ++attempt) {
-      if (attempt > 0) {
-        if (!rng) rng.emplace(options_.seed);
-        q_start = random_configuration(*rng);
-      }
-      ++result.attempts;
-      JointVector q;
-      double e_p = 0.0;
-      double e_r = 0.0;
-      const bool ok = local_solve(X_B_target, q_start, q_preferred, q, e_p, e_r, result.iterations);
-      const double cost = e_p + e_r;
-      if (ok || cost < best) {
-        best = cost;
-        result.q = q;
-        result.position_error = e_p;
-        result.rotation_error = e_r;
-      }
-      if (ok) {
-        result.status = Status::kOk;
-        return result;
-      }
-      if (timed && Clock::now() > deadline) {
-        result.status = Status::kTimeout;
-        return result;
-      }
-    }
-    result.status = Status::kNoSolution;
-    return result;
-  }
+                 const JointVector& q_preferred) const noexcept;
 
   /// A uniformly random joint vector within the limits.
-  JointVector random_configuration(std::mt19937& rng) const noexcept {
-    std::uniform_real_distribution<double> u(0.0, 1.0);
-    JointVector q;
-    for (int i = 0; i < kYumiJoints; ++i) {
-      q[i] = chain_->lower_limits()[i] +
-             u(rng) * (chain_->upper_limits()[i] - chain_->lower_limits()[i]);
-    }
-    return q;
-  }
+  JointVector random_configuration(std::mt19937& rng) const noexcept;
 
  private:
   // One damped-least-squares attempt from q0. Returns true when both errors <= tolerance.
   bool local_solve(const RigidTransform& X_target, const JointVector& q0, const JointVector& q_pref,
-                   JointVector& q, double& e_p, double& e_r, int& iterations) const noexcept {
-    const double tol = options_.tolerance;
-    q = q0;
-    ArmChain::Frames X_B;
-    ArmChain::Jacobian J;
-    chain_->forward_kinematics(q, X_B);
-    Vector6 e = pose_error(X_target, X_B[kYumiJoints]);
-    double err2 = e.squaredNorm();
-    double lambda = options_.initial_damping;
-    bool have_jacobian = false;
-    for (int it = 0; it < options_.max_iterations; ++it) {
-      e_p = e.head<3>().norm();
-      e_r = e.tail<3>().norm();
-      if (e_p <= tol && e_r <= tol) return true;
-      ++iterations;
-      if (!have_jacobian) {
-        ArmChain::jacobian(X_B, J);
-        have_jacobian = true;
-      }
-      // Null-space preference z: toward q_pref, away from the limits (gradient of sum u^4).
-      const JointVector u = (q - mid_).cwiseProduct(half_range_inv_);
-      const JointVector z =
-          options_.posture_gain * (q_pref - q) -
-          options_.limit_gain * (u.array().cube() * half_range_inv_.array().inverse()).matrix();
-      // Near convergence the preference is switched off so that Newton converges quadratically.
-      const JointVector zz = err2 < 1e-6 ? JointVector::Zero() : z;
-      Matrix6 A = J * J.transpose();
-      A.diagonal().array() += lambda;
-      const Vector6 y = A.ldlt().solve(e - J * zz);
-      JointVector dq = J.transpose() * y + zz;
-      const double step = dq.cwiseAbs().maxCoeff();
-      if (step > options_.max_step) dq *= options_.max_step / step;
-      const JointVector q_new = chain_->clamp(q + dq);
-      ArmChain::Frames X_new;
-      chain_->forward_kinematics(q_new, X_new);
-      const Vector6 e_new = pose_error(X_target, X_new[kYumiJoints]);
-      const double err2_new = e_new.squaredNorm();
-      if (err2_new < err2) {
-        q = q_new;
-        X_B = X_new;
-        e = e_new;
-        err2 = err2_new;
-        have_jacobian = false;
-        lambda = std::max(lambda * 0.3, 1e-9);
-      } else {
-        lambda *= 10.0;
-        if (lambda > 1e3) break;  // stalled: a local minimum or a limit blocks the way
-      }
-    }
-    e_p = e.head<3>().norm();
-    e_r = e.tail<3>().norm();
-    return e_p <= tol && e_r <= tol;
-  }
+                   JointVector& q, double& e_p, double& e_r, int& iterations) const noexcept;
 
   const ArmChain* chain_;
   IkOptions options_;

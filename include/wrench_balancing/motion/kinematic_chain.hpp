@@ -39,32 +39,7 @@ class KinematicChain {
   KinematicChain() = default;
 
   /// Builds a chain; throws std::invalid_argument on a non-finite origin or bad limits.
-  KinematicChain(std::array<RevoluteJoint, kSize> joints, const RigidTransform& X_LastTip)
-      : joints_(std::move(joints)), X_LastTip_(X_LastTip) {
-    for (int i = 0; i < N; ++i) {
-      const RevoluteJoint& j = joints_[static_cast<std::size_t>(i)];
-      const std::string field = "joints[" + std::to_string(i) + "] (" + j.name + ")";
-      if (!j.origin.matrix().allFinite()) {
-        throw_invalid_argument("KinematicChain", field + ".origin", "non-finite", "must be finite");
-      }
-      if (!(j.lower < j.upper) || !std::isfinite(j.lower) || !std::isfinite(j.upper)) {
-        throw_invalid_argument("KinematicChain", field + ".lower", j.lower,
-                               "limits must be finite with lower < upper");
-      }
-      if (!(j.max_velocity > 0.0) || !std::isfinite(j.max_velocity)) {
-        throw_invalid_argument("KinematicChain", field + ".max_velocity", j.max_velocity,
-                               "must be positive and finite");
-      }
-      R_origin_[static_cast<std::size_t>(i)] = j.origin.linear();
-      p_origin_[static_cast<std::size_t>(i)] = j.origin.translation();
-      lower_[i] = j.lower;
-      upper_[i] = j.upper;
-      max_velocity_[i] = j.max_velocity;
-    }
-    if (!X_LastTip.matrix().allFinite()) {
-      throw_invalid_argument("KinematicChain", "X_LastTip", "non-finite", "must be finite");
-    }
-  }
+  KinematicChain(std::array<RevoluteJoint, kSize> joints, const RigidTransform& X_LastTip);
 
   static constexpr int size() noexcept { return N; }
   const std::array<RevoluteJoint, kSize>& joints() const noexcept { return joints_; }
@@ -84,25 +59,7 @@ class KinematicChain {
   }
 
   /// Poses of every joint frame and of the tip in the base frame at joint positions q [rad].
-  void forward_kinematics(const JointVector& q, Frames& X_B) const noexcept {
-    Matrix3 R = Matrix3::Identity();
-    Vector3 p = Vector3::Zero();
-    for (int i = 0; i < N; ++i) {
-      const auto k = static_cast<std::size_t>(i);
-      p += R * p_origin_[k];
-      // R_{B J_i} = R_{B J_{i-1}} * R_origin * Rz(q_i); Rz only mixes the first two columns.
-      const Matrix3 Ro = R * R_origin_[k];
-      const double c = std::cos(q[i]);
-      const double s = std::sin(q[i]);
-      R.col(0) = c * Ro.col(0) + s * Ro.col(1);
-      R.col(1) = c * Ro.col(1) - s * Ro.col(0);
-      R.col(2) = Ro.col(2);
-      X_B[k].linear() = R;
-      X_B[k].translation() = p;
-      X_B[k].makeAffine();
-    }
-    X_B[static_cast<std::size_t>(N)] = X_B[static_cast<std::size_t>(N - 1)] * X_LastTip_;
-  }
+  void forward_kinematics(const JointVector& q, Frames& X_B) const noexcept;
 
   /// Pose of the tip frame in the base frame, X_B_Tip(q).
   RigidTransform tip_pose(const JointVector& q) const noexcept {
@@ -113,15 +70,7 @@ class KinematicChain {
 
   /// Geometric Jacobian of the tip from frames computed by forward_kinematics():
   /// column i = [z_i x (p_tip - p_i); z_i], all in the base frame.
-  static void jacobian(const Frames& X_B, Jacobian& J) noexcept {
-    const Vector3 p_tip = X_B[static_cast<std::size_t>(N)].translation();
-    for (int i = 0; i < N; ++i) {
-      const auto k = static_cast<std::size_t>(i);
-      const Vector3 z = X_B[k].linear().col(2);
-      J.template block<3, 1>(0, i) = z.cross(p_tip - X_B[k].translation());
-      J.template block<3, 1>(3, i) = z;
-    }
-  }
+  static void jacobian(const Frames& X_B, Jacobian& J) noexcept;
 
   /// Tip pose and geometric Jacobian at q in one pass.
   void pose_and_jacobian(const JointVector& q, RigidTransform& X_B_Tip,
@@ -142,20 +91,75 @@ class KinematicChain {
   JointVector max_velocity_ = JointVector::Zero();
 };
 
-/// Orientation error of R_current w.r.t. R_target as a rotation vector in the base frame:
-/// exp([w]) R_current = R_target ([rad]).
-inline Vector3 rotation_error(const Matrix3& R_target, const Matrix3& R_current) noexcept {
-  const Eigen::AngleAxisd aa(R_target * R_current.transpose());
-  return aa.angle() * aa.axis();
+template <int N>
+KinematicChain<N>::KinematicChain(std::array<RevoluteJoint, kSize> joints,
+                                  const RigidTransform& X_LastTip)
+    : joints_(std::move(joints)), X_LastTip_(X_LastTip) {
+  for (int i = 0; i < N; ++i) {
+    const RevoluteJoint& j = joints_[static_cast<std::size_t>(i)];
+    const std::string field = "joints[" + std::to_string(i) + "] (" + j.name + ")";
+    if (!j.origin.matrix().allFinite()) {
+      throw_invalid_argument("KinematicChain", field + ".origin", "non-finite", "must be finite");
+    }
+    if (!(j.lower < j.upper) || !std::isfinite(j.lower) || !std::isfinite(j.upper)) {
+      throw_invalid_argument("KinematicChain", field + ".lower", j.lower,
+                             "limits must be finite with lower < upper");
+    }
+    if (!(j.max_velocity > 0.0) || !std::isfinite(j.max_velocity)) {
+      throw_invalid_argument("KinematicChain", field + ".max_velocity", j.max_velocity,
+                             "must be positive and finite");
+    }
+    R_origin_[static_cast<std::size_t>(i)] = j.origin.linear();
+    p_origin_[static_cast<std::size_t>(i)] = j.origin.translation();
+    lower_[i] = j.lower;
+    upper_[i] = j.upper;
+    max_velocity_[i] = j.max_velocity;
+  }
+  if (!X_LastTip.matrix().allFinite()) {
+    throw_invalid_argument("KinematicChain", "X_LastTip", "non-finite", "must be finite");
+  }
 }
 
-/// 6-D pose error [p_target - p; rotation_error] (m, rad) in the base frame.
-inline Vector6 pose_error(const RigidTransform& X_target,
-                          const RigidTransform& X_current) noexcept {
-  Vector6 e;
-  e.head<3>() = X_target.translation() - X_current.translation();
-  e.tail<3>() = rotation_error(X_target.linear(), X_current.linear());
-  return e;
+template <int N>
+void KinematicChain<N>::forward_kinematics(const JointVector& q, Frames& X_B) const noexcept {
+  Matrix3 R = Matrix3::Identity();
+  Vector3 p = Vector3::Zero();
+  for (int i = 0; i < N; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    p += R * p_origin_[k];
+    // R_{B J_i} = R_{B J_{i-1}} * R_origin * Rz(q_i); Rz only mixes the first two columns.
+    const Matrix3 Ro = R * R_origin_[k];
+    const double c = std::cos(q[i]);
+    const double s = std::sin(q[i]);
+    R.col(0) = c * Ro.col(0) + s * Ro.col(1);
+    R.col(1) = c * Ro.col(1) - s * Ro.col(0);
+    R.col(2) = Ro.col(2);
+    X_B[k].linear() = R;
+    X_B[k].translation() = p;
+    X_B[k].makeAffine();
+  }
+  X_B[static_cast<std::size_t>(N)] = X_B[static_cast<std::size_t>(N - 1)] * X_LastTip_;
 }
+
+template <int N>
+void KinematicChain<N>::jacobian(const Frames& X_B, Jacobian& J) noexcept {
+  const Vector3 p_tip = X_B[static_cast<std::size_t>(N)].translation();
+  for (int i = 0; i < N; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const Vector3 z = X_B[k].linear().col(2);
+    J.template block<3, 1>(0, i) = z.cross(p_tip - X_B[k].translation());
+    J.template block<3, 1>(3, i) = z;
+  }
+}
+
+// The YuMi's 7-joint chain is compiled once, in src/motion/kinematic_chain.cpp.
+extern template class KinematicChain<7>;
+
+/// Orientation error of R_current w.r.t. R_target as a rotation vector in the base frame:
+/// exp([w]) R_current = R_target ([rad]).
+Vector3 rotation_error(const Matrix3& R_target, const Matrix3& R_current) noexcept;
+
+/// 6-D pose error [p_target - p; rotation_error] (m, rad) in the base frame.
+Vector6 pose_error(const RigidTransform& X_target, const RigidTransform& X_current) noexcept;
 
 }  // namespace wrench_balancing::motion

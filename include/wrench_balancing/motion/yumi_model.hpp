@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Kinematic model of the ABB YuMi (IRB 14000), both arms, from ../shared/facts/yumi.md: the
+/// Kinematic model of the ABB YuMi (IRB 14000), both arms, from docs/yumi_facts.md: the
 /// seven revolute joints of each arm in chain order, the SmartGripper mount, the optional wrist
 /// F/T sensor, and the tool centre point (TCP, frame G of docs/conventions.md) between the
 /// finger pads. Math only: no network code. Base frame B = `yumi_body`.
@@ -14,7 +14,8 @@
 #include <array>
 #include <string>
 
-#include <wrench_balancing/core/angles.hpp>
+#include <wrench_balancing/core/angles.hpp>  // users of the model work in rad (deg_to_rad, kPi)
+#include <wrench_balancing/core/types.hpp>
 #include <wrench_balancing/motion/kinematic_chain.hpp>
 #include <wrench_balancing/planning/contact_path.hpp>
 
@@ -29,7 +30,7 @@ using JointVector = ArmChain::JointVector;
 /// ABB axis number of each chain joint (chain index 0..6 -> axes 1, 2, 7, 3, 4, 5, 6).
 inline constexpr std::array<int, kYumiJoints> kYumiAbbAxis = {1, 2, 7, 3, 4, 5, 6};
 
-/// Link 7 (flange) -> gripper base: 7 mm along z, then a half turn about z (facts/yumi.md §2).
+/// Link 7 (flange) -> gripper base: 7 mm along z, then a half turn about z (docs/yumi_facts.md).
 inline constexpr double kYumiGripperMountZ = 0.007;
 /// Extra length of the wrist F/T sensor between link 7 and the gripper along link 7's z [m].
 inline constexpr double kYumiFtSensorLength = 0.066;
@@ -60,19 +61,7 @@ class YumiModel {
   YumiModel() : YumiModel(YumiModelOptions{}) {}
 
   /// Builds the model; throws std::invalid_argument for a negative or non-finite length.
-  explicit YumiModel(const YumiModelOptions& options) : options_(options) {
-    if (!(options.ft_sensor_length >= 0.0) || !std::isfinite(options.ft_sensor_length)) {
-      throw_invalid_argument("YumiModelOptions", "ft_sensor_length", options.ft_sensor_length,
-                             "must be non-negative and finite");
-    }
-    if (!(options.tcp_offset >= 0.0) || !std::isfinite(options.tcp_offset)) {
-      throw_invalid_argument("YumiModelOptions", "tcp_offset", options.tcp_offset,
-                             "must be non-negative and finite");
-    }
-    const RigidTransform X_L7_G = link7_to_tcp(options);
-    right_ = ArmChain(make_joints(YumiSide::kRight), X_L7_G);
-    left_ = ArmChain(make_joints(YumiSide::kLeft), X_L7_G);
-  }
+  explicit YumiModel(const YumiModelOptions& options);
 
   const YumiModelOptions& options() const noexcept { return options_; }
   /// The chain of one physical arm (base yumi_body, tip = TCP).
@@ -83,19 +72,11 @@ class YumiModel {
   const ArmChain& chain(planning::Arm arm) const noexcept { return chain(yumi_side(arm)); }
 
   /// Pose of link 7 (the flange) in yumi_body, the frame of the facts' FK check values.
-  RigidTransform link7_pose(YumiSide side, const JointVector& q) const noexcept {
-    ArmChain::Frames X_B;
-    chain(side).forward_kinematics(q, X_B);
-    return X_B[kYumiJoints - 1];
-  }
+  RigidTransform link7_pose(YumiSide side, const JointVector& q) const noexcept;
 
   /// Link 7 -> the wrist F/T sensor's frame S: link 7's axes, origin at the sensor's tool-side
   /// face (identity without a sensor). Readings of the mock and the adapter are in this frame.
-  static RigidTransform link7_to_sensor(const YumiModelOptions& options) {
-    RigidTransform X = RigidTransform::Identity();
-    X.translate(Vector3(0, 0, options.with_ft_sensor ? options.ft_sensor_length : 0.0));
-    return X;
-  }
+  static RigidTransform link7_to_sensor(const YumiModelOptions& options);
 
   /// Pose X_BS of the wrist sensor frame S in yumi_body.
   RigidTransform sensor_pose(YumiSide side, const JointVector& q) const noexcept {
@@ -103,72 +84,15 @@ class YumiModel {
   }
 
   /// Link 7 -> TCP: mount (7 mm, Rz(pi)), optional F/T sensor before it, TCP offset along z.
-  static RigidTransform link7_to_tcp(const YumiModelOptions& options) {
-    RigidTransform X = RigidTransform::Identity();
-    X.translate(Vector3(0, 0, options.with_ft_sensor ? options.ft_sensor_length : 0.0));
-    X.translate(Vector3(0, 0, kYumiGripperMountZ));
-    X.rotate(Eigen::AngleAxisd(kPi, Vector3::UnitZ()));
-    X.translate(Vector3(0, 0, options.tcp_offset));
-    return X;
-  }
+  static RigidTransform link7_to_tcp(const YumiModelOptions& options);
 
   /// Joint names in chain order as in the ABB-numbered description (yumi_joint_<abb>_<r|l>).
-  static std::array<std::string, kYumiJoints> joint_names(YumiSide side) {
-    std::array<std::string, kYumiJoints> names;
-    for (std::size_t i = 0; i < names.size(); ++i) {
-      names[i] = "yumi_joint_" + std::to_string(kYumiAbbAxis[i]) +
-                 (side == YumiSide::kRight ? "_r" : "_l");
-    }
-    return names;
-  }
+  static std::array<std::string, kYumiJoints> joint_names(YumiSide side);
 
   /// Joint names in chain order as newer drivers spell them (yumi_rob<r|l>_joint_<chain #>).
-  static std::array<std::string, kYumiJoints> chain_order_joint_names(YumiSide side) {
-    std::array<std::string, kYumiJoints> names;
-    for (std::size_t i = 0; i < names.size(); ++i) {
-      names[i] = std::string(side == YumiSide::kRight ? "yumi_robr" : "yumi_robl") + "_joint_" +
-                 std::to_string(i + 1);
-    }
-    return names;
-  }
+  static std::array<std::string, kYumiJoints> chain_order_joint_names(YumiSide side);
 
  private:
-  static RigidTransform origin(double x, double y, double z, double roll, double pitch,
-                               double yaw) {
-    // Fixed-axis roll-pitch-yaw: R = Rz(yaw) Ry(pitch) Rx(roll).
-    RigidTransform X = RigidTransform::Identity();
-    X.translation() = Vector3(x, y, z);
-    X.linear() =
-        (Eigen::AngleAxisd(yaw, Vector3::UnitZ()) * Eigen::AngleAxisd(pitch, Vector3::UnitY()) *
-         Eigen::AngleAxisd(roll, Vector3::UnitX()))
-            .toRotationMatrix();
-    return X;
-  }
-
-  static std::array<RevoluteJoint, kYumiJoints> make_joints(YumiSide side) {
-    const double h = kPi / 2.0;
-    const double v_big = deg_to_rad(180.0);
-    const double v_small = deg_to_rad(400.0);
-    const auto names = joint_names(side);
-    std::array<RevoluteJoint, kYumiJoints> j;
-    j[0] = {names[0],
-            side == YumiSide::kRight ? origin(0.05355, -0.07250, 0.41492, -0.9795, -0.5682, -2.3155)
-                                     : origin(0.05355, 0.07250, 0.41492, 0.9781, -0.5716, 2.3180),
-            deg_to_rad(-168.5), deg_to_rad(168.5), v_big};
-    j[1] = {names[1], origin(0.03, 0, 0.1, h, 0, 0), deg_to_rad(-143.5), deg_to_rad(43.5), v_big};
-    j[2] = {names[2], origin(-0.03, 0.17283, 0, -h, 0, 0), deg_to_rad(-168.5), deg_to_rad(168.5),
-            v_big};
-    j[3] = {names[3], origin(-0.04188, 0, 0.07873, h, -h, 0), deg_to_rad(-123.5), deg_to_rad(80.0),
-            v_big};
-    j[4] = {names[4], origin(0.0405, 0.16461, 0, -h, 0, 0), deg_to_rad(-290.0), deg_to_rad(290.0),
-            v_small};
-    j[5] = {names[5], origin(-0.027, 0, 0.10039, h, 0, 0), deg_to_rad(-88.0), deg_to_rad(138.0),
-            v_small};
-    j[6] = {names[6], origin(0.027, 0.029, 0, -h, 0, 0), deg_to_rad(-229.0), deg_to_rad(229.0),
-            v_small};
-    return j;
-  }
-
   YumiModelOptions options_;
   ArmChain right_;
   ArmChain left_;
