@@ -5,65 +5,104 @@ project(wrench_balancing
   LANGUAGES CXX)
 
 # Options default to ON only when this is the top-level project, so that a parent that
-# add_subdirectory()s us gets the libraries and nothing else.
+# add_subdirectory()s us gets the libraries and nothing else. BUILD_TESTING=OFF (CTest's switch)
+# turns the tests off whatever WRENCH_BALANCING_BUILD_TESTS says.
 option(WRENCH_BALANCING_BUILD_TESTS "Build the unit tests" ${PROJECT_IS_TOP_LEVEL})
-option(WRENCH_BALANCING_BUILD_EXAMPLES "Build the examples and the command-line tool"
+option(WRENCH_BALANCING_BUILD_CLI "Build the wrench_balancing command-line tool"
        ${PROJECT_IS_TOP_LEVEL})
+option(WRENCH_BALANCING_BUILD_EXAMPLES "Build the short example programs" ${PROJECT_IS_TOP_LEVEL})
 option(WRENCH_BALANCING_BUILD_BENCHMARKS "Build the Google Benchmark targets (not run by ctest)"
-       ${PROJECT_IS_TOP_LEVEL})
+       OFF)
 option(WRENCH_BALANCING_INSTALL "Generate the install rules" ${PROJECT_IS_TOP_LEVEL})
 option(WRENCH_BALANCING_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(WRENCH_BALANCING_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# Optional components: AUTO builds one when its dependencies are found (a STATUS line says what
+# is missing otherwise), ON fails when they are missing, OFF never builds it.
+set(WRENCH_BALANCING_WITH_YUMI AUTO CACHE STRING
+    "ABB YuMi adapter (protobuf, protoc, libcurl): AUTO, ON or OFF")
+set(WRENCH_BALANCING_WITH_MUJOCO AUTO CACHE STRING
+    "MuJoCo physics backend (libmujoco-dev, libqhull-dev): AUTO, ON or OFF")
+set_property(CACHE WRENCH_BALANCING_WITH_YUMI PROPERTY STRINGS AUTO ON OFF)
+set_property(CACHE WRENCH_BALANCING_WITH_MUJOCO PROPERTY STRINGS AUTO ON OFF)
+if(DEFINED BUILD_TESTING AND NOT BUILD_TESTING)
+  set(WRENCH_BALANCING_BUILD_TESTS OFF)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
-include(WrenchBalancingDependencies)
 include(WrenchBalancingCompileOptions)
+include(WrenchBalancingDependencies)
+
+set(WB_INCLUDE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/include")
+# Sources of the listed src/ folders.
+function(wrench_balancing_sources out)
+  set(files "")
+  foreach(dir ${ARGN})
+    file(GLOB dir_files CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/${dir}/*.cpp")
+    list(APPEND files ${dir_files})
+  endforeach()
+  set(${out} ${files} PARENT_SCOPE)
+endfunction()
 
 # ---------------------------------------------------------------------------------------------
-# wrench_balancing::core — header-only math (core, model, estimation, planning, motion).
+# wrench_balancing::core — header-only math: core types, the wrench model, the Kalman filter
+# and F/T preprocessing, the balancing cost, small geometry (docs/architecture.md).
 add_library(wrench_balancing_core INTERFACE)
 add_library(wrench_balancing::core ALIAS wrench_balancing_core)
 set_target_properties(wrench_balancing_core PROPERTIES EXPORT_NAME core)
 target_include_directories(wrench_balancing_core INTERFACE
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${WB_INCLUDE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(wrench_balancing_core INTERFACE cxx_std_17)
 target_link_libraries(wrench_balancing_core INTERFACE Eigen3::Eigen)
 
 # ---------------------------------------------------------------------------------------------
-# wrench_balancing::wrench_balancing — compiled parts (optimisation with NLopt, scenario files,
-# pipeline, mock backend). Every source file under src/ except the optional adapters.
-file(GLOB_RECURSE WRENCH_BALANCING_SOURCES CONFIGURE_DEPENDS
-  "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
-list(FILTER WRENCH_BALANCING_SOURCES EXCLUDE REGEX "/src/yumi/")
-add_library(wrench_balancing ${WRENCH_BALANCING_SOURCES})
+# wrench_balancing::wrench_balancing — what a controller links: tool calibration, the optimiser
+# (NLopt), the DMG planner, the motion layer, SVG output and the pipeline (Balancer,
+# StandardPlanner). No simulator, no file formats beyond SVG.
+wrench_balancing_sources(WB_LIBRARY_SOURCES core estimation optimization planning motion io
+                         pipeline)
+add_library(wrench_balancing ${WB_LIBRARY_SOURCES})
 add_library(wrench_balancing::wrench_balancing ALIAS wrench_balancing)
-set_target_properties(wrench_balancing PROPERTIES
-  EXPORT_NAME wrench_balancing
-  POSITION_INDEPENDENT_CODE ON
-  VERSION ${PROJECT_VERSION}
-  SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
-target_compile_features(wrench_balancing PUBLIC cxx_std_17)
+wrench_balancing_library_properties(wrench_balancing wrench_balancing)
 target_link_libraries(wrench_balancing
   PUBLIC wrench_balancing::core
-  PRIVATE ${WRENCH_BALANCING_NLOPT_TARGET} yaml-cpp)
-wrench_balancing_use_warnings(wrench_balancing)
+  PRIVATE ${WRENCH_BALANCING_NLOPT_TARGET})
 target_compile_definitions(wrench_balancing PRIVATE
   WRENCH_BALANCING_VERSION_STRING="${PROJECT_VERSION}")
+
+# ---------------------------------------------------------------------------------------------
+# wrench_balancing::mujoco — optional physics backend (src/mujoco/); see docs/mujoco.md.
+if(WRENCH_BALANCING_BUILD_MUJOCO AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/mujoco")
+  wrench_balancing_sources(WB_MUJOCO_SOURCES mujoco)
+  add_library(wrench_balancing_mujoco ${WB_MUJOCO_SOURCES})
+  add_library(wrench_balancing::mujoco ALIAS wrench_balancing_mujoco)
+  wrench_balancing_library_properties(wrench_balancing_mujoco mujoco)
+  target_link_libraries(wrench_balancing_mujoco
+    PUBLIC wrench_balancing::wrench_balancing
+    PRIVATE mujoco::mujoco)
+endif()
+
+# ---------------------------------------------------------------------------------------------
+# wrench_balancing::sim — experiments: the simulated cells (backend/, mock/, MuJoCo when built),
+# scenario files (yaml-cpp, private) and the episode runner (sim/).
+wrench_balancing_sources(WB_SIM_SOURCES backend mock scenario sim)
+add_library(wrench_balancing_sim ${WB_SIM_SOURCES})
+add_library(wrench_balancing::sim ALIAS wrench_balancing_sim)
+wrench_balancing_library_properties(wrench_balancing_sim sim)
+target_link_libraries(wrench_balancing_sim
+  PUBLIC wrench_balancing::wrench_balancing
+  PRIVATE yaml-cpp)
+if(TARGET wrench_balancing_mujoco)
+  target_link_libraries(wrench_balancing_sim PUBLIC wrench_balancing::mujoco)
+  target_compile_definitions(wrench_balancing_sim PRIVATE WRENCH_BALANCING_HAVE_MUJOCO=1)
+else()
+  target_compile_definitions(wrench_balancing_sim PRIVATE WRENCH_BALANCING_HAVE_MUJOCO=0)
+endif()
 
 # ---------------------------------------------------------------------------------------------
 # wrench_balancing::yumi — optional adapter for the real ABB YuMi: EGM joint streaming (UDP +
 # protobuf), Robot Web Services (libcurl), SmartGripper over RWS, OptoForce F/T sensors (UDP).
 # Its headers do not include protobuf or curl (pimpl), so consumers need neither.
-option(WRENCH_BALANCING_BUILD_YUMI "Build the ABB YuMi adapter (needs protobuf and libcurl)"
-       ${WRENCH_BALANCING_YUMI_DEPENDENCIES_FOUND})
-if(WRENCH_BALANCING_BUILD_YUMI AND NOT WRENCH_BALANCING_YUMI_DEPENDENCIES_FOUND)
-  message(FATAL_ERROR "WRENCH_BALANCING_BUILD_YUMI is ON but these are missing: "
-                      "${WRENCH_BALANCING_YUMI_MISSING}")
-elseif(NOT WRENCH_BALANCING_BUILD_YUMI AND NOT WRENCH_BALANCING_YUMI_DEPENDENCIES_FOUND)
-  message(STATUS "wrench_balancing: the YuMi adapter is not built; missing: "
-                 "${WRENCH_BALANCING_YUMI_MISSING}")
-endif()
 if(WRENCH_BALANCING_BUILD_YUMI)
   # Generated EGM messages: an OBJECT library compiled without our warnings (protoc's output
   # does not pass -Wconversion/-Werror), folded into wrench_balancing_yumi.
@@ -75,31 +114,26 @@ if(WRENCH_BALANCING_BUILD_YUMI)
     "${CMAKE_CURRENT_BINARY_DIR}/generated/yumi")
   target_link_libraries(wrench_balancing_yumi_proto PUBLIC protobuf::libprotobuf)
   set_target_properties(wrench_balancing_yumi_proto PROPERTIES POSITION_INDEPENDENT_CODE ON)
-  if(WRENCH_BALANCING_SANITIZE AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-    target_compile_options(wrench_balancing_yumi_proto PRIVATE
-      -fsanitize=address,undefined -fno-omit-frame-pointer)
-  endif()
+  wrench_balancing_use_sanitizers(wrench_balancing_yumi_proto)
 
-  file(GLOB WRENCH_BALANCING_YUMI_SOURCES CONFIGURE_DEPENDS
-    "${CMAKE_CURRENT_SOURCE_DIR}/src/yumi/*.cpp")
-  add_library(wrench_balancing_yumi ${WRENCH_BALANCING_YUMI_SOURCES}
+  wrench_balancing_sources(WB_YUMI_SOURCES yumi)
+  add_library(wrench_balancing_yumi ${WB_YUMI_SOURCES}
     $<TARGET_OBJECTS:wrench_balancing_yumi_proto>)
   add_library(wrench_balancing::yumi ALIAS wrench_balancing_yumi)
   add_dependencies(wrench_balancing_yumi wrench_balancing_yumi_proto)
-  set_target_properties(wrench_balancing_yumi PROPERTIES
-    EXPORT_NAME yumi
-    POSITION_INDEPENDENT_CODE ON
-    VERSION ${PROJECT_VERSION}
-    SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+  wrench_balancing_library_properties(wrench_balancing_yumi yumi)
   target_include_directories(wrench_balancing_yumi PRIVATE
     "$<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated/yumi>")
   target_link_libraries(wrench_balancing_yumi
     PUBLIC wrench_balancing::wrench_balancing
     PRIVATE protobuf::libprotobuf CURL::libcurl Threads::Threads)
-  wrench_balancing_use_warnings(wrench_balancing_yumi)
 endif()
 
 # ---------------------------------------------------------------------------------------------
+if(WRENCH_BALANCING_BUILD_CLI)
+  add_subdirectory(src/cli)
+endif()
+
 if(WRENCH_BALANCING_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()

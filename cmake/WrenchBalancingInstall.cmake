@@ -1,35 +1,58 @@
+# Install rules: the default export set (core + the compiled library), and one export set per
+# component (sim, yumi, mujoco), each with its own headers, loaded by the package config only
+# when a consumer asks for that component.
 include_guard(GLOBAL)
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-set(WRENCH_BALANCING_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/wrench_balancing")
+set(WB_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/wrench_balancing")
+set(WB_HEADERS "${PROJECT_SOURCE_DIR}/include/wrench_balancing")
 
+# Installs a target into its own export set with the listed header folders.
+function(wrench_balancing_install_component target export)
+  cmake_parse_arguments(ARG "" "" "HEADER_DIRS;HEADER_FILES" ${ARGN})
+  install(TARGETS ${target}
+    EXPORT ${export}
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+    INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  foreach(dir ${ARG_HEADER_DIRS})
+    install(DIRECTORY "${WB_HEADERS}/${dir}"
+            DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/wrench_balancing")
+  endforeach()
+  if(ARG_HEADER_FILES)
+    install(FILES ${ARG_HEADER_FILES} DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/wrench_balancing")
+  endif()
+  install(EXPORT ${export} NAMESPACE wrench_balancing:: DESTINATION ${WB_CMAKE_DIR})
+endfunction()
+
+# Default: header-only core and the compiled library, one export set.
 install(TARGETS wrench_balancing_core wrench_balancing
   EXPORT wrench_balancingTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY include/wrench_balancing DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(EXPORT wrench_balancingTargets
-  NAMESPACE wrench_balancing::
-  DESTINATION ${WRENCH_BALANCING_CMAKE_DIR})
+foreach(dir core model estimation optimization planning motion io robot pipeline)
+  install(DIRECTORY "${WB_HEADERS}/${dir}" DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/wrench_balancing")
+endforeach()
+install(FILES "${WB_HEADERS}/wrench_balancing.hpp"
+        DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/wrench_balancing")
+install(EXPORT wrench_balancingTargets NAMESPACE wrench_balancing:: DESTINATION ${WB_CMAKE_DIR})
 
-# The optional YuMi adapter has its own export file, loaded by the config only when a consumer
-# asks for COMPONENTS yumi, so that plain consumers never need protobuf or libcurl.
+wrench_balancing_install_component(wrench_balancing_sim wrench_balancing_simTargets
+  HEADER_DIRS backend mock scenario sim)
+set(WRENCH_BALANCING_COMPONENTS sim)
 if(TARGET wrench_balancing_yumi)
-  install(TARGETS wrench_balancing_yumi
-    EXPORT wrench_balancing_yumiTargets
-    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
-    INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-  install(EXPORT wrench_balancing_yumiTargets
-    NAMESPACE wrench_balancing::
-    DESTINATION ${WRENCH_BALANCING_CMAKE_DIR})
-  set(WRENCH_BALANCING_YUMI_INSTALLED TRUE)
-else()
-  set(WRENCH_BALANCING_YUMI_INSTALLED FALSE)
+  wrench_balancing_install_component(wrench_balancing_yumi wrench_balancing_yumiTargets
+    HEADER_DIRS yumi)
+  list(APPEND WRENCH_BALANCING_COMPONENTS yumi)
+endif()
+if(TARGET wrench_balancing_mujoco)
+  wrench_balancing_install_component(wrench_balancing_mujoco wrench_balancing_mujocoTargets
+    HEADER_DIRS mujoco)
+  list(APPEND WRENCH_BALANCING_COMPONENTS mujoco)
 endif()
 
 get_target_property(_wb_type wrench_balancing TYPE)
@@ -40,7 +63,7 @@ else()
 endif()
 configure_package_config_file(cmake/wrench_balancingConfig.cmake.in
   "${CMAKE_CURRENT_BINARY_DIR}/wrench_balancingConfig.cmake"
-  INSTALL_DESTINATION ${WRENCH_BALANCING_CMAKE_DIR})
+  INSTALL_DESTINATION ${WB_CMAKE_DIR})
 write_basic_package_version_file(
   "${CMAKE_CURRENT_BINARY_DIR}/wrench_balancingConfigVersion.cmake"
   VERSION ${PROJECT_VERSION}
@@ -48,5 +71,5 @@ write_basic_package_version_file(
 install(FILES
   "${CMAKE_CURRENT_BINARY_DIR}/wrench_balancingConfig.cmake"
   "${CMAKE_CURRENT_BINARY_DIR}/wrench_balancingConfigVersion.cmake"
-  DESTINATION ${WRENCH_BALANCING_CMAKE_DIR})
+  DESTINATION ${WB_CMAKE_DIR})
 install(FILES LICENSE README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})

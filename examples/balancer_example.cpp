@@ -12,7 +12,7 @@
 int main() {
   namespace wb = wrench_balancing;
   // 1. The robot: the mock cell of the paper (YuMi, SmartGrippers, wrist F/T sensors, camera).
-  wb::mock::MockCellConfig cell = wb::mock::MockCellConfig::paper_cell();
+  wb::backend::SimCellConfig cell = wb::backend::SimCellConfig::paper_cell();
   cell.objects.push_back(
       wb::model::PlacedObject::box("mug", wb::Vector2(0.06, 0.06), 0.08, 0.08, 0.09, 0.150));
   wb::mock::MockCell robot(cell);

@@ -1,35 +1,79 @@
-find_package(GTest 1.10 REQUIRED)
+find_package(GTest 1.10 QUIET)
+if(NOT GTest_FOUND)
+  message(STATUS "wrench_balancing: the tests are not built: GoogleTest (libgtest-dev) is missing")
+  return()
+endif()
 include(GoogleTest)
-set(WRENCH_BALANCING_TESTS_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+set(WB_TESTS_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
-# One test executable per area: tests/<area>/*_test.cpp -> <area>_test. An area that needs more
-# (extra libraries, data files) keeps its own tests/<area>/CMakeLists.txt, which is used instead.
-function(wrench_balancing_add_test_area area)
-  file(GLOB sources CONFIGURE_DEPENDS "${WRENCH_BALANCING_TESTS_DIR}/${area}/*_test.cpp")
+# Test sources mirror the headers (tests/<area>/<file>_test.cpp), but they are compiled into one
+# executable per layer, which links once and shares one precompiled header (GoogleTest, Eigen):
+# fewer links and far less header parsing than one executable per area.
+#
+#   wrench_balancing_add_tests(<name> AREAS <area>... [LIBRARIES <target>...])
+#     builds <name>_test from tests/<area>/*_test.cpp; its tests are named "<name>.<Suite>.<Test>"
+#     and carry the label <name>.
+option(WRENCH_BALANCING_TEST_PCH "Precompile GoogleTest and Eigen for the test executables" ON)
+if(WRENCH_BALANCING_TEST_PCH)
+  add_library(wrench_balancing_test_pch OBJECT "${WB_TESTS_DIR}/support/pch.cpp")
+  target_link_libraries(wrench_balancing_test_pch PRIVATE wrench_balancing::core GTest::gtest)
+  wrench_balancing_use_warnings(wrench_balancing_test_pch)
+  # GoogleTest and Eigen only. Not the project's own headers: GCC replays a precompiled
+  # header's pending template instantiations in every file that uses it, so a header heavy in
+  # Eigen products makes every test slower to compile with it than without it (measured).
+  target_precompile_headers(wrench_balancing_test_pch PRIVATE
+    <gtest/gtest.h> <Eigen/Core> <Eigen/Geometry> <Eigen/Dense>
+    <array> <cmath> <memory> <random> <string> <vector>)
+endif()
+
+function(wrench_balancing_add_tests name)
+  cmake_parse_arguments(ARG "" "" "AREAS;LIBRARIES" ${ARGN})
+  set(sources "")
+  foreach(area ${ARG_AREAS})
+    file(GLOB area_sources CONFIGURE_DEPENDS "${WB_TESTS_DIR}/${area}/*_test.cpp")
+    list(APPEND sources ${area_sources})
+  endforeach()
   if(NOT sources)
     return()
   endif()
-  add_executable(${area}_test ${sources})
-  target_link_libraries(${area}_test PRIVATE
-    wrench_balancing::wrench_balancing GTest::gtest GTest::gtest_main ${ARGN})
-  target_include_directories(${area}_test PRIVATE "${WRENCH_BALANCING_TESTS_DIR}")
-  wrench_balancing_use_warnings(${area}_test)
-  gtest_discover_tests(${area}_test
-    TEST_PREFIX "${area}."
+  add_executable(${name}_test ${sources})
+  target_link_libraries(${name}_test PRIVATE ${ARG_LIBRARIES} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name}_test PRIVATE "${WB_TESTS_DIR}")
+  target_compile_definitions(${name}_test PRIVATE
+    WRENCH_BALANCING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  wrench_balancing_use_warnings(${name}_test)
+  if(WRENCH_BALANCING_TEST_PCH)
+    target_precompile_headers(${name}_test REUSE_FROM wrench_balancing_test_pch)
+  endif()
+  gtest_discover_tests(${name}_test
+    TEST_PREFIX "${name}."
     DISCOVERY_TIMEOUT 60
-    PROPERTIES LABELS ${area})
+    DISCOVERY_MODE PRE_TEST
+    PROPERTIES LABELS ${name})
 endfunction()
 
-file(GLOB area_dirs LIST_DIRECTORIES true RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}"
-  "${CMAKE_CURRENT_SOURCE_DIR}/*")
-foreach(area ${area_dirs})
-  if(NOT IS_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/${area}" OR area STREQUAL "benchmarks"
-     OR area STREQUAL "support")
-    continue()
-  endif()
+# Layer by layer, bottom up (docs/architecture.md).
+wrench_balancing_add_tests(architecture AREAS architecture LIBRARIES wrench_balancing::core)
+wrench_balancing_add_tests(math AREAS core model estimation optimization
+                           LIBRARIES wrench_balancing::wrench_balancing)
+wrench_balancing_add_tests(planning AREAS planning LIBRARIES wrench_balancing::wrench_balancing)
+wrench_balancing_add_tests(motion AREAS motion LIBRARIES wrench_balancing::wrench_balancing)
+wrench_balancing_add_tests(pipeline AREAS pipeline LIBRARIES wrench_balancing::sim)
+wrench_balancing_add_tests(sim AREAS mock scenario episodes LIBRARIES wrench_balancing::sim)
+
+# The command-line tool's tests run the real binary and parse its JSON.
+if(TARGET wrench_balancing_cli)
+  find_package(nlohmann_json 3.10 REQUIRED CONFIG)
+  wrench_balancing_add_tests(cli AREAS cli
+                             LIBRARIES wrench_balancing::sim nlohmann_json::nlohmann_json)
+  target_compile_definitions(cli_test PRIVATE
+    WRENCH_BALANCING_CLI_PATH="$<TARGET_FILE:wrench_balancing_cli>")
+  add_dependencies(cli_test wrench_balancing_cli)
+endif()
+
+# Optional components and the packaging test keep their own CMakeLists.txt.
+foreach(area yumi mujoco urdf cmake_export)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt")
     add_subdirectory(${area})
-  else()
-    wrench_balancing_add_test_area(${area})
   endif()
 endforeach()

@@ -17,6 +17,11 @@ balancing:
   beta: 0
   gamma: 1000
   d_min: 0.15
+  # beta = 0 leaves a whole family of optimal grasps (any pair with the COM halfway along the
+  # grasp line); the tie-break solves with beta = 0.01 * alpha = 0.1 to pick the one with a low
+  # torque. The paper's successful force runs were those that also lowered the torque. Set it
+  # to 0 to solve alpha = 10, beta = 0 exactly.
+  torque_tie_break: 0.01
   penalty: smooth
   regions: {preset: sides, exclude_edges: [0]}   # the YuMi cannot reach the far -y edge
 grasps:

@@ -6,13 +6,15 @@ wb_info() { printf '    %s\n' "$*"; }
 wb_fail() { printf '\nerror: %s\n' "$*" >&2; exit 1; }
 
 # The Debian packages the library and its tool need (see README, "Dependencies").
-WB_BUILD_PACKAGES=(cmake g++ make libeigen3-dev libnlopt-cxx-dev libnlopt-dev libyaml-cpp-dev
-                   libcli11-dev nlohmann-json3-dev)
-# Added for the tests and benchmarks, which also build and test the optional YuMi adapter
+WB_BUILD_PACKAGES=(cmake g++ ninja-build libeigen3-dev libnlopt-cxx-dev libnlopt-dev
+                   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev)
+# Added for the tests, which also build and test the optional components: the YuMi adapter
 # (protobuf + protoc for EGM, libcurl for RWS; cpp-httplib, OpenSSL's MD5 and pkg-config for its
-# fake RWS server).
-WB_TEST_PACKAGES=(libgtest-dev libgmock-dev libbenchmark-dev libprotobuf-dev protobuf-compiler
-                  libcurl4-openssl-dev libcpp-httplib-dev libssl-dev pkg-config)
+# fake RWS server), the MuJoCo backend (libmujoco-dev; its CMake config needs libqhull-dev), the
+# URDF loader (liburdfdom-dev) and KDL as the independent kinematics of the URDF tests.
+WB_TEST_PACKAGES=(libgtest-dev libgmock-dev libprotobuf-dev protobuf-compiler
+                  libcurl4-openssl-dev libcpp-httplib-dev libssl-dev pkg-config
+                  libmujoco-dev libqhull-dev liburdfdom-dev liborocos-kdl-dev)
 
 wb_missing_packages() {
   local pkg

@@ -11,6 +11,11 @@
 namespace wrench_balancing::mock {
 namespace {
 
+using backend::CellTruth;
+using backend::Fault;
+using backend::FaultKind;
+using backend::ObjectEvent;
+using backend::SimCellConfig;
 using robot::ReturnType;
 using robot::Time;
 
@@ -170,7 +175,7 @@ struct MockCell::Impl {
     MockCell& cell_;
   };
 
-  explicit Impl(const MockCellConfig& c)
+  explicit Impl(const SimCellConfig& c)
       : config(c),
         yumi(c.yumi),
         rng(c.seed),
@@ -180,7 +185,7 @@ struct MockCell::Impl {
                           Sensor(*this, 1, "left F/T sensor")},
         tray_pose_component(*this) {}
 
-  MockCellConfig config;
+  SimCellConfig config;
   motion::YumiModel yumi;
   std::mt19937 rng;
   Time t = 0.0;
@@ -191,7 +196,7 @@ struct MockCell::Impl {
   double next_vision = 0.0;
   std::size_t next_event = 0;
   std::size_t rejected_references = 0;
-  MockTruth truth;
+  CellTruth truth;
   std::array<Arm, 2> arm_components;
   std::array<Gripper, 2> gripper_components;
   std::array<Sensor, 2> sensor_components;
@@ -330,12 +335,12 @@ struct MockCell::Impl {
       return;
     }
     truth.wrenches = r.quantities;
-    const std::array<Vector3, 2> f{r.quantities.f1, r.quantities.f2};
-    const std::array<Vector3, 2> tau{r.quantities.tau1, r.quantities.tau2};
+    truth.grasp_wrench[0] = Wrench(r.quantities.f1, r.quantities.tau1);
+    truth.grasp_wrench[1] = Wrench(r.quantities.f2, r.quantities.tau2);
     for (int i = 0; i < 2; ++i) {
       const auto k = idx(i);
-      truth.arm_force[k] = f[k].norm();
-      truth.arm_torque[k] = tau[k].norm();
+      truth.arm_force[k] = truth.grasp_wrench[k].force().norm();
+      truth.arm_torque[k] = truth.grasp_wrench[k].torque().norm();
       const double ratio = std::max(truth.arm_force[k] / config.payload[k].max_force,
                                     truth.arm_torque[k] / config.payload[k].max_torque);
       truth.peak_load_ratio = std::max(truth.peak_load_ratio, ratio);
@@ -421,26 +426,11 @@ struct MockCell::Impl {
   }
 };
 
-MockCellConfig MockCellConfig::paper_cell() {
-  MockCellConfig c;
-  c.X_BT = motion::default_tray_pose();
-  c.initial_grasps[0] = {Vector2(-0.13, 0.0), 0.0};  // right arm, approaching along +x
-  c.initial_grasps[1] = {Vector2(0.13, 0.0), kPi};   // left arm, approaching along -x
-  for (auto& tool : c.tools) {
-    // The SmartGripper below the sensor: 0.23 kg, COM 8.2, 11.7, 52 mm in the gripper base,
-    // which sits 7 mm below the sensor and turned by pi about z (facts/yumi.md §2).
-    tool.mass = c.gripper.mass;
-    tool.p_SoC = Vector3(-0.0082, -0.0117, 0.007 + 0.052);
-    tool.bias_S = Wrench(Vector3(0.3, -0.2, 0.5), Vector3(0.01, -0.02, 0.005));
-  }
-  return c;
-}
-
-MockCell::MockCell(const MockCellConfig& config) : impl_(std::make_unique<Impl>(config)) {
+MockCell::MockCell(const SimCellConfig& config) : impl_(std::make_unique<Impl>(config)) {
   config.tray.validate();
   config.gripper.validate();
   if (!(config.physics_dt > 0.0) || !(config.sensor_rate > 0.0) || !(config.vision_rate > 0.0)) {
-    throw_invalid_argument("MockCellConfig", "physics_dt/sensor_rate/vision_rate",
+    throw_invalid_argument("SimCellConfig", "physics_dt/sensor_rate/vision_rate",
                            config.physics_dt, "must be positive");
   }
   Impl& s = *impl_;
@@ -454,16 +444,14 @@ MockCell::MockCell(const MockCellConfig& config) : impl_(std::make_unique<Impl>(
     const auto& grasp = config.initial_grasps[idx(i)];
     if (!config.tray.outline.contains(grasp.p_T)) {
       throw_invalid_argument(
-          "MockCellConfig", "initial_grasps[" + std::to_string(i) + "]",
+          "SimCellConfig", "initial_grasps[" + std::to_string(i) + "]",
           "(" + std::to_string(grasp.p_T.x()) + ", " + std::to_string(grasp.p_T.y()) + ")",
           "must lie on the tray");
     }
-    const auto& chain = s.yumi.chain(arm);
-    const robot::JointVector seed = 0.5 * (chain.lower_limits() + chain.upper_limits());
     const motion::GraspIkResult ik =
-        motion::solve_grasp_ik(s.yumi, arm, grasp, config.X_BT, config.tray.thickness, seed);
+        backend::joints_at_grasp(s.yumi, arm, grasp, config.X_BT, config.tray.thickness);
     if (ik.status != Status::kOk) {
-      throw_invalid_argument("MockCellConfig", "initial_grasps[" + std::to_string(i) + "]",
+      throw_invalid_argument("SimCellConfig", "initial_grasps[" + std::to_string(i) + "]",
                              "unreachable", "no IK solution for this grasp at this tray pose");
     }
     s.arms[idx(i)].q = s.arms[idx(i)].q_ref = ik.q;
@@ -500,17 +488,12 @@ void MockCell::advance_to(robot::Time t) {
 }
 
 robot::Time MockCell::now() const noexcept { return impl_->t; }
-const MockTruth& MockCell::truth() const noexcept { return impl_->truth; }
-const MockCellConfig& MockCell::config() const noexcept { return impl_->config; }
+const CellTruth& MockCell::truth() const noexcept { return impl_->truth; }
+const SimCellConfig& MockCell::config() const noexcept { return impl_->config; }
 const motion::YumiModel& MockCell::yumi() const noexcept { return impl_->yumi; }
 
 std::array<robot::JointVector, 2> MockCell::joint_positions() const {
   return {impl_->arms[0].q, impl_->arms[1].q};
-}
-
-RigidTransform MockCell::sensor_pose(const motion::YumiModel& yumi, planning::Arm arm,
-                                     const robot::JointVector& q) {
-  return yumi.sensor_pose(motion::yumi_side(arm), q);
 }
 
 }  // namespace wrench_balancing::mock

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <wrench_balancing/core/assert.hpp>
+#include <wrench_balancing/core/small_matrix.hpp>
 
 namespace wrench_balancing::pipeline {
 namespace {
@@ -201,8 +202,47 @@ void Balancer::tick() {
   data_valid_ = read_inputs(now);
   telemetry_.data_valid = data_valid_;
   telemetry_.state = state_;
+  const bool usable = check_safety(now) && data_valid_;
+  // Estimation only while no arm moves (the paper keeps the estimate fixed during a task).
+  update_estimate(usable, now);
+  telemetry_.p_com = estimator_.filter().estimate();
+  telemetry_.com_covariance = estimator_.filter().covariance();
+  telemetry_.moving_arm = -1;
 
-  // --- Safety monitor, every tick. ---
+  // The state machine: one handler per state. Every state but executing and aborted streams
+  // holds to both arms.
+  switch (state_) {
+    case BalancerState::kIdle:
+      stream_holds(-1);
+      on_idle(now);
+      break;
+    case BalancerState::kEstimating:
+      stream_holds(-1);
+      on_estimating(usable, now);
+      break;
+    case BalancerState::kPlanning:
+      stream_holds(-1);
+      do_planning(now);
+      break;
+    case BalancerState::kChecking:
+      stream_holds(-1);
+      do_checking(now);
+      break;
+    case BalancerState::kExecuting:
+      do_executing(now);
+      break;
+    case BalancerState::kVerifying:
+      stream_holds(-1);
+      on_verifying(now);
+      break;
+    case BalancerState::kAborted:
+      break;  // the arms hold (hold() was sent); nothing is written until reset()
+  }
+}
+
+// The safety monitor, every tick: a load rule, or any rule while an arm moves, aborts at once;
+// static arms ride out stale or invalid data for a while. Returns true when the data passed.
+bool Balancer::check_safety(Time now) {
   SafetyInputs in;
   in.now = now;
   for (int i = 0; i < 2; ++i) {
@@ -233,156 +273,137 @@ void Balancer::tick() {
   } else if (verdict.ok()) {
     invalid_since_ = -1.0;
   }
-  const bool usable = verdict.ok() && data_valid_;
+  return verdict.ok();
+}
 
-  // --- Estimation while no arm moves (the paper keeps the estimate fixed during a task). ---
-  if (usable && !moving && state_ != BalancerState::kAborted) {
-    estimation::ComMeasurement m;
-    m.f1 = telemetry_.load[0].force();
-    m.tau1 = telemetry_.load[0].torque();
-    m.f2 = telemetry_.load[1].force();
-    m.tau2 = telemetry_.load[1].torque();
-    m.p1 = Vector3(telemetry_.grasps[0].p_T.x(), telemetry_.grasps[0].p_T.y(), 0.0);
-    m.p2 = Vector3(telemetry_.grasps[1].p_T.x(), telemetry_.grasps[1].p_T.y(), 0.0);
-    const estimation::ComEstimatorResult r = estimator_.update(m, now);
-    if (r.change_detected) {
-      log_.record(now, EventKind::kComChange, "load change detected");
-      // A change while a request is open (e.g. an object put down during the move, seen once
-      // the arms are still again) makes that request's result stale: balance again after it.
-      if (options_.auto_rebalance && state_ != BalancerState::kEstimating) {
-        balance_requested_ = true;
-      }
-      corrective_requests_ = 0;
-      if (state_ == BalancerState::kVerifying) load_changed_while_verifying_ = true;
-      if (state_ == BalancerState::kEstimating) {  // start the window again on the new load
-        f_com_mean_.clear(), f_e_mean_.clear(), tau_e_mean_.clear(), p_com_mean_.clear();
-        covariance_settled_ = false;
-        trace_checkpoint_ = -1.0;
-        arm_force_mean_[0].clear(), arm_force_mean_[1].clear();
-        state_entered_ = now;
-      }
+// Feeds the COM estimator with this tick's measurement and reacts to a detected load change.
+void Balancer::update_estimate(bool usable, Time now) {
+  if (!usable || state_ == BalancerState::kExecuting || state_ == BalancerState::kAborted) return;
+  estimation::ComMeasurement m;
+  m.f1 = telemetry_.load[0].force();
+  m.tau1 = telemetry_.load[0].torque();
+  m.f2 = telemetry_.load[1].force();
+  m.tau2 = telemetry_.load[1].torque();
+  m.p1 = Vector3(telemetry_.grasps[0].p_T.x(), telemetry_.grasps[0].p_T.y(), 0.0);
+  m.p2 = Vector3(telemetry_.grasps[1].p_T.x(), telemetry_.grasps[1].p_T.y(), 0.0);
+  const estimation::ComEstimatorResult r = estimator_.update(m, now);
+  if (r.change_detected) {
+    log_.record(now, EventKind::kComChange, "load change detected");
+    // A change while a request is open (e.g. an object put down during the move, seen once
+    // the arms are still again) makes that request's result stale: balance again after it.
+    if (options_.auto_rebalance && state_ != BalancerState::kEstimating) {
+      balance_requested_ = true;
     }
-    f_com_mean_.add(m.f1 + m.f2);
-    f_e_mean_.add(telemetry_.f_e);
-    tau_e_mean_.add(telemetry_.tau_e);
-    for (int i = 0; i < 2; ++i) {
-      arm_force_mean_[k(i)].add(Vector3(telemetry_.load[k(i)].force().norm(), 0, 0));
+    corrective_requests_ = 0;
+    if (state_ == BalancerState::kVerifying) load_changed_while_verifying_ = true;
+    if (state_ == BalancerState::kEstimating) {  // start the window again on the new load
+      f_com_mean_.clear(), f_e_mean_.clear(), tau_e_mean_.clear(), p_com_mean_.clear();
+      covariance_settled_ = false;
+      trace_checkpoint_ = -1.0;
+      arm_force_mean_[0].clear(), arm_force_mean_[1].clear();
+      state_entered_ = now;
     }
   }
-  telemetry_.p_com = estimator_.filter().estimate();
-  telemetry_.com_covariance = estimator_.filter().covariance();
-  telemetry_.moving_arm = -1;
+  f_com_mean_.add(m.f1 + m.f2);
+  f_e_mean_.add(telemetry_.f_e);
+  tau_e_mean_.add(telemetry_.tau_e);
+  for (int i = 0; i < 2; ++i) {
+    arm_force_mean_[k(i)].add(Vector3(telemetry_.load[k(i)].force().norm(), 0, 0));
+  }
+}
 
-  // --- State machine. ---
-  switch (state_) {
-    case BalancerState::kIdle:
-      stream_holds(-1);
-      if (balance_requested_) {
-        balance_requested_ = false;
-        load_changed_while_verifying_ = false;
-        report_ = BalanceReport{};
-        report_.request_time = now;
-        f_com_mean_.clear(), f_e_mean_.clear(), tau_e_mean_.clear(), p_com_mean_.clear();
-        arm_force_mean_[0].clear(), arm_force_mean_[1].clear();
-        tray_position_mean_.clear();
-        tray_quaternion_sum_.setZero();
-        covariance_settled_ = false;
-        trace_checkpoint_ = -1.0;
-        enter(BalancerState::kEstimating, now);
-      }
-      break;
-    case BalancerState::kEstimating: {
-      stream_holds(-1);
-      const double elapsed = now - state_entered_;
-      const Matrix2& P = estimator_.filter().covariance();
-      const Eigen::SelfAdjointEigenSolver<Matrix2> eig(P);
-      const double std_max = std::sqrt(std::max(0.0, eig.eigenvalues().maxCoeff()));
-      if (now - trace_checkpoint_time_ >= 0.25 || trace_checkpoint_ < 0.0) {
-        covariance_settled_ =
-            trace_checkpoint_ > 0.0 && std::abs(P.trace() - trace_checkpoint_) <=
-                                           options_.settled_covariance_change * trace_checkpoint_;
-        trace_checkpoint_ = P.trace();
-        trace_checkpoint_time_ = now;
-      }
-      if (usable && elapsed >= 0.5 * options_.min_estimation_time) {
-        p_com_mean_.add(estimator_.filter().estimate());
-      }
-      if (usable && tray_pose_.stamp != last_pose_stamp_) {
-        last_pose_stamp_ = tray_pose_.stamp;
-        tray_position_mean_.add(tray_pose_.X_BT.translation());
-        Eigen::Vector4d q = Quaternion(tray_pose_.X_BT.linear()).coeffs();
-        if (tray_quaternion_sum_.dot(q) < 0.0) q = -q;  // same hemisphere
-        tray_quaternion_sum_ += q;
-      }
-      if (elapsed >= options_.min_estimation_time &&
-          (std_max <= options_.max_com_std || covariance_settled_) && f_com_mean_.n > 0 &&
-          p_com_mean_.n > 0) {
-        log_.record(now, EventKind::kEstimateReady, "estimate converged", -1, std_max);
-        enter(BalancerState::kPlanning, now);
-      } else if (elapsed > options_.max_estimation_time) {
-        finish(BalanceOutcome::kEstimationFailed, "COM estimate did not converge", now);
-      }
-      break;
+// Idle: a pending request starts a new estimation window.
+void Balancer::on_idle(Time now) {
+  if (balance_requested_) {
+    balance_requested_ = false;
+    load_changed_while_verifying_ = false;
+    report_ = BalanceReport{};
+    report_.request_time = now;
+    f_com_mean_.clear(), f_e_mean_.clear(), tau_e_mean_.clear(), p_com_mean_.clear();
+    arm_force_mean_[0].clear(), arm_force_mean_[1].clear();
+    tray_position_mean_.clear();
+    tray_quaternion_sum_.setZero();
+    covariance_settled_ = false;
+    trace_checkpoint_ = -1.0;
+    enter(BalancerState::kEstimating, now);
+  }
+}
+
+// Estimating: wait for the estimate to converge (or settle), collecting the window's means.
+void Balancer::on_estimating(bool usable, Time now) {
+  const double elapsed = now - state_entered_;
+  const Matrix2& P = estimator_.filter().covariance();
+  const double std_max = std::sqrt(std::max(0.0, symmetric_eigen(P).values(1)));
+  if (now - trace_checkpoint_time_ >= 0.25 || trace_checkpoint_ < 0.0) {
+    covariance_settled_ =
+        trace_checkpoint_ > 0.0 && std::abs(P.trace() - trace_checkpoint_) <=
+                                       options_.settled_covariance_change * trace_checkpoint_;
+    trace_checkpoint_ = P.trace();
+    trace_checkpoint_time_ = now;
+  }
+  if (usable && elapsed >= 0.5 * options_.min_estimation_time) {
+    p_com_mean_.add(estimator_.filter().estimate());
+  }
+  if (usable && tray_pose_.stamp != last_pose_stamp_) {
+    last_pose_stamp_ = tray_pose_.stamp;
+    tray_position_mean_.add(tray_pose_.X_BT.translation());
+    Eigen::Vector4d q = Quaternion(tray_pose_.X_BT.linear()).coeffs();
+    if (tray_quaternion_sum_.dot(q) < 0.0) q = -q;  // same hemisphere
+    tray_quaternion_sum_ += q;
+  }
+  if (elapsed >= options_.min_estimation_time &&
+      (std_max <= options_.max_com_std || covariance_settled_) && f_com_mean_.n > 0 &&
+      p_com_mean_.n > 0) {
+    log_.record(now, EventKind::kEstimateReady, "estimate converged", -1, std_max);
+    enter(BalancerState::kPlanning, now);
+  } else if (elapsed > options_.max_estimation_time) {
+    finish(BalanceOutcome::kEstimationFailed, "COM estimate did not converge", now);
+  }
+}
+
+// Verifying: average the measured errors after the move, then compare them with the plan.
+void Balancer::on_verifying(Time now) {
+  if (now - state_entered_ >= options_.verify_time && f_e_mean_.n > 0) {
+    report_.final_force_error = f_e_mean_.mean().norm();
+    report_.final_torque_error = tau_e_mean_.mean().norm();
+    for (int i = 0; i < 2; ++i)
+      report_.final_arm_force[k(i)] = arm_force_mean_[k(i)].mean().x();
+    log_.record(now, EventKind::kVerified, "measured torque error after the move", -1,
+                report_.final_torque_error);
+    // The weight |f1 + f2| does not depend on the grasps: if it differs from the one the
+    // plan was made for, an object was put down or taken away during the move, faster than
+    // the change detector (which needs a window of samples) can tell.
+    const double weight_change = std::abs(f_com_mean_.mean().norm() - planned_weight_);
+    if (weight_change > options_.verify_weight_tolerance) {
+      log_.record(now, EventKind::kComChange, "the load's weight changed during the move", -1,
+                  weight_change);
+      load_changed_while_verifying_ = true;
+      corrective_requests_ = 0;
+      estimator_.restart();
+      if (options_.auto_rebalance) balance_requested_ = true;
     }
-    case BalancerState::kPlanning:
-      stream_holds(-1);
-      do_planning(now);
-      break;
-    case BalancerState::kChecking:
-      stream_holds(-1);
-      do_checking(now);
-      break;
-    case BalancerState::kExecuting:
-      do_executing(now);
-      break;
-    case BalancerState::kVerifying: {
-      stream_holds(-1);
-      if (now - state_entered_ >= options_.verify_time && f_e_mean_.n > 0) {
-        report_.final_force_error = f_e_mean_.mean().norm();
-        report_.final_torque_error = tau_e_mean_.mean().norm();
-        for (int i = 0; i < 2; ++i)
-          report_.final_arm_force[k(i)] = arm_force_mean_[k(i)].mean().x();
-        log_.record(now, EventKind::kVerified, "measured torque error after the move", -1,
-                    report_.final_torque_error);
-        // The weight |f1 + f2| does not depend on the grasps: if it differs from the one the
-        // plan was made for, an object was put down or taken away during the move, faster than
-        // the change detector (which needs a window of samples) can tell.
-        const double weight_change = std::abs(f_com_mean_.mean().norm() - planned_weight_);
-        if (weight_change > options_.verify_weight_tolerance) {
-          log_.record(now, EventKind::kComChange, "the load's weight changed during the move", -1,
-                      weight_change);
-          load_changed_while_verifying_ = true;
-          corrective_requests_ = 0;
-          estimator_.restart();
-          if (options_.auto_rebalance) balance_requested_ = true;
-        }
-        // Beyond the paper: the move is verified against its prediction, not only measured.
-        const double predicted =
-            weighted_error(plan_->after.force_error, plan_->after.torque_error, options_);
-        const double measured =
-            weighted_error(report_.final_force_error, report_.final_torque_error, options_);
-        const bool mismatch = measured > predicted + options_.verify_error_tolerance;
-        if (mismatch && !load_changed_while_verifying_) {
-          log_.record(now, EventKind::kComChange, "the measured balance differs from the plan's",
-                      -1, measured - predicted);
-          estimator_.restart();
-          if (options_.auto_rebalance && corrective_requests_ < options_.max_corrective_requests) {
-            ++corrective_requests_;
-            balance_requested_ = true;
-          }
-        } else if (!mismatch && !load_changed_while_verifying_) {
-          corrective_requests_ = 0;
-        }
-        finish(BalanceOutcome::kBalanced,
-               load_changed_while_verifying_ ? "executed; the load changed during the move"
-               : mismatch                    ? "executed; the result differs from the prediction"
-                                             : "executed and verified",
-               now);
+    // Beyond the paper: the move is verified against its prediction, not only measured.
+    const double predicted =
+        weighted_error(plan_->after.force_error, plan_->after.torque_error, options_);
+    const double measured =
+        weighted_error(report_.final_force_error, report_.final_torque_error, options_);
+    const bool mismatch = measured > predicted + options_.verify_error_tolerance;
+    if (mismatch && !load_changed_while_verifying_) {
+      log_.record(now, EventKind::kComChange, "the measured balance differs from the plan's",
+                  -1, measured - predicted);
+      estimator_.restart();
+      if (options_.auto_rebalance && corrective_requests_ < options_.max_corrective_requests) {
+        ++corrective_requests_;
+        balance_requested_ = true;
       }
-      break;
+    } else if (!mismatch && !load_changed_while_verifying_) {
+      corrective_requests_ = 0;
     }
-    case BalancerState::kAborted:
-      break;  // the arms hold (hold() was sent); nothing is written until reset()
+    finish(BalanceOutcome::kBalanced,
+           load_changed_while_verifying_ ? "executed; the load changed during the move"
+           : mismatch                    ? "executed; the result differs from the prediction"
+                                         : "executed and verified",
+           now);
   }
 }
 
@@ -446,7 +467,7 @@ void Balancer::do_checking(Time now) {
   }
   // Predicted loads along the whole sequence within the limits, with a margin.
   for (int i = 0; i < 2; ++i) {
-    const ArmLoadLimits& lim = options_.safety.arms[k(i)];
+    const model::ArmLoadLimits& lim = options_.safety.arms[k(i)];
     if (plan.peak_force[k(i)] > options_.load_margin * lim.max_force) {
       reject("predicted force along the sequence exceeds an arm's limit");
       return;

@@ -19,6 +19,29 @@ constexpr std::size_t k(int i) { return static_cast<std::size_t>(i); }
 
 }  // namespace
 
+void StandardPlanner::track_loads(const PlanRequest& request, const std::array<int, 2>& order,
+                                  const std::array<const planning::ContactPath*, 2>& moves,
+                                  BalancePlan& plan) {
+  // The mover along its contacts, the other arm where it is (before its own move) or where it
+  // ended (after).
+  std::array<Vector2, 2> current{request.grasps[0].p_T, request.grasps[1].p_T};
+  plan.peak_force = plan.before.arm_force;
+  plan.peak_torque = plan.before.arm_torque;
+  for (int n = 0; n < 2; ++n) {
+    const int arm = order[k(n)];
+    for (const planning::ContactWaypoint& w : *moves[k(n)]) {
+      current[k(arm)] = w.p_T;
+      const PredictedBalance b =
+          predict_balance(current[0], current[1], request.p_com, request.f_com);
+      for (int i = 0; i < 2; ++i) {
+        plan.peak_force[k(i)] = std::max(plan.peak_force[k(i)], b.arm_force[k(i)]);
+        plan.peak_torque[k(i)] = std::max(plan.peak_torque[k(i)], b.arm_torque[k(i)]);
+      }
+    }
+  }
+  plan.after = predict_balance(current[0], current[1], request.p_com, request.f_com);
+}
+
 PredictedBalance predict_balance(const Vector2& p1, const Vector2& p2, const Vector3& p_com,
                                  const Vector3& f_com) {
   PredictedBalance out;
@@ -63,36 +86,41 @@ std::unique_ptr<BalancePlan> StandardPlanner::plan(const PlanRequest& request) {
   plan->before =
       predict_balance(request.grasps[0].p_T, request.grasps[1].p_T, request.p_com, request.f_com);
 
-  // 1. Problem 1 (eq. 10), started from the current grasps among the other starts.
+  // 1. Problem 1 (eq. 10), started from the current grasps among the other starts; or the
+  // caller's targets.
   auto t0 = Clock::now();
-  optimization::BalancingProblem problem;
-  problem.p_com = request.p_com;
-  problem.f_com = request.f_com;
-  problem.weights = config_.weights;
-  if (problem.weights.beta == 0.0) {
-    problem.weights.beta = config_.redundancy_torque_weight * problem.weights.alpha;
-  }
-  problem.region1 = config_.regions.region1;
-  problem.region2 = config_.regions.region2;
-  optimization::MultiStartOptions multistart = config_.multistart;
-  multistart.initial = optimization::GraspPair{request.grasps[0].p_T, request.grasps[1].p_T};
-  try {
-    last_opt_ = optimization::solve_global(problem, multistart, config_.solver);
-  } catch (const std::exception& e) {
-    return fail(Status::kInvalidInput, std::string("optimiser: ") + e.what());
-  }
-  plan->optimize_ms = ms_since(t0);
-  if (last_opt_.wrench.status != Status::kOk) {
-    return fail(Status::kDegenerate, "optimiser: the best grasps coincide");
+  std::array<Vector2, 2> targets;
+  if (request.targets) {
+    targets = *request.targets;
+    last_opt_ = optimization::BalancingResult{};
+  } else {
+    optimization::BalancingProblem problem;
+    problem.p_com = request.p_com;
+    problem.f_com = request.f_com;
+    problem.weights = solved_weights();
+    problem.region1 = config_.regions.region1;
+    problem.region2 = config_.regions.region2;
+    optimization::MultiStartOptions multistart = config_.multistart;
+    multistart.initial = optimization::GraspPair{request.grasps[0].p_T, request.grasps[1].p_T};
+    try {
+      last_opt_ = optimization::solve_global(problem, multistart, config_.solver);
+    } catch (const std::exception& e) {
+      return fail(Status::kInvalidInput, std::string("optimiser: ") + e.what());
+    }
+    plan->optimize_ms = ms_since(t0);
+    if (last_opt_.wrench.status != Status::kOk) {
+      return fail(Status::kDegenerate, "optimiser: the best grasps coincide");
+    }
+    targets = {last_opt_.p1, last_opt_.p2};
   }
 
   // 2. Algorithm 1 on the DMG.
   t0 = Clock::now();
-  planning::InHandProblem in_hand;
+  planning::InHandProblem& in_hand = in_hand_problem_;
   for (int i = 0; i < 2; ++i) {
     in_hand.start[k(i)] = {request.grasps[k(i)].p_T, request.grasps[k(i)].theta};
   }
-  in_hand.targets = {last_opt_.p1, last_opt_.p2};
+  in_hand.targets = targets;
   in_hand.objects = &objects_;
   in_hand.p_com = request.p_com;
   in_hand.f_com = request.f_com;
@@ -108,6 +136,15 @@ std::unique_ptr<BalancePlan> StandardPlanner::plan(const PlanRequest& request) {
   }
   plan->order = {static_cast<int>(last_in_hand_.order[0]),
                  static_cast<int>(last_in_hand_.order[1])};
+
+  if (!request.plan_motion) {
+    std::array<const planning::ContactPath*, 2> moves{};
+    for (int n = 0; n < 2; ++n) moves[k(n)] = &plan->paths[k(plan->order[k(n)])];
+    track_loads(request, plan->order, moves, *plan);
+    plan->status = Status::kOk;
+    plan->total_ms = ms_since(t_start);
+    return plan;
+  }
 
   // 3. Motion of each arm (the other arm holds still, so each plans from the current joints).
   t0 = Clock::now();
@@ -128,32 +165,23 @@ std::unique_ptr<BalancePlan> StandardPlanner::plan(const PlanRequest& request) {
     } catch (const std::exception& e) {
       return fail(Status::kInvalidInput, std::string("motion: ") + e.what());
     }
-    if (m.status != Status::kOk) {
-      plan->motion_ms = ms_since(t0);
-      return fail(m.status, "motion of arm " + std::to_string(arm + 1) + ": " + m.message);
-    }
-    order.push_back(&m);
+    if (m.status == Status::kOk) order.push_back(&m);
   }
   plan->motion_ms = ms_since(t0);
-
-  // Loads at every interpolated configuration of the sequence: the mover along its contacts,
-  // the other arm where it is (before its own move) or where it ended (after).
-  std::array<Vector2, 2> current{request.grasps[0].p_T, request.grasps[1].p_T};
-  plan->peak_force = plan->before.arm_force;
-  plan->peak_torque = plan->before.arm_torque;
-  for (const motion::ArmMotionResult* m : order) {
-    const int arm = static_cast<int>(m->arm);
-    for (const planning::ContactWaypoint& w : m->contacts) {
-      current[k(arm)] = w.p_T;
-      const PredictedBalance b =
-          predict_balance(current[0], current[1], request.p_com, request.f_com);
-      for (int i = 0; i < 2; ++i) {
-        plan->peak_force[k(i)] = std::max(plan->peak_force[k(i)], b.arm_force[k(i)]);
-        plan->peak_torque[k(i)] = std::max(plan->peak_torque[k(i)], b.arm_torque[k(i)]);
-      }
+  // Each arm's motion is planned even when the other's failed (they are independent: the other
+  // arm holds), so that a report can say which arms can move.
+  for (int n = 0; n < 2; ++n) {
+    const int arm = plan->order[k(n)];
+    const motion::ArmMotionResult& m = plan->motions[k(arm)];
+    if (m.status != Status::kOk) {
+      return fail(m.status, "motion of arm " + std::to_string(arm + 1) + ": " + m.message);
     }
   }
-  plan->after = predict_balance(current[0], current[1], request.p_com, request.f_com);
+
+  // Loads at every interpolated configuration of the sequence.
+  std::array<const planning::ContactPath*, 2> moves{};
+  for (int n = 0; n < 2; ++n) moves[k(n)] = &plan->motions[k(plan->order[k(n)])].contacts;
+  track_loads(request, plan->order, moves, *plan);
 
   // 4. Execution plan.
   try {

@@ -3,6 +3,8 @@
 
 #include <wrench_balancing/scenario/scenario.hpp>
 
+#include <wrench_balancing/core/angles.hpp>
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -340,7 +342,8 @@ std::vector<model::Polygon2> parse_pieces(const Reader& r, const YAML::Node& n,
 
 void parse_balancing(const Reader& r, const YAML::Node& n, const std::string& path, Scenario& s) {
   r.check_keys(n, path,
-               {"alpha", "beta", "gamma", "d_min", "penalty", "cost", "regions", "multistart"});
+               {"alpha", "beta", "gamma", "d_min", "penalty", "cost", "regions", "multistart",
+                "torque_tie_break"});
   optimization::BalancingWeights& w = s.balancing.weights;
   auto set = [&](const char* key, double& field) {
     if (n[key]) field = r.non_negative(n[key], Reader::join(path, key));
@@ -349,6 +352,7 @@ void parse_balancing(const Reader& r, const YAML::Node& n, const std::string& pa
   set("beta", w.beta);
   set("gamma", w.gamma);
   set("d_min", w.d_min);
+  set("torque_tie_break", s.balancing.torque_tie_break);
   if (n["penalty"]) {
     w.penalty =
         r.choice(n["penalty"], Reader::join(path, "penalty"), {"smooth", "paper"}) == "smooth"
@@ -374,12 +378,16 @@ void parse_balancing(const Reader& r, const YAML::Node& n, const std::string& pa
     RegionsSection& regions = s.balancing.regions;
     const bool custom = g["region1"] || g["region2"];
     if (g["preset"]) {
-      regions.preset = r.choice(g["preset"], Reader::join(gp, "preset"),
-                                {"rectangles", "sides", "edge_band", "custom"});
+      const std::string preset = r.choice(g["preset"], Reader::join(gp, "preset"),
+                                          {"rectangles", "sides", "edge_band", "custom"});
+      for (RegionPreset p : {RegionPreset::kSides, RegionPreset::kRectangles,
+                             RegionPreset::kEdgeBand, RegionPreset::kCustom}) {
+        if (preset == to_string(p)) regions.preset = p;
+      }
     } else if (custom) {
-      regions.preset = "custom";
+      regions.preset = RegionPreset::kCustom;
     }
-    if (regions.preset == "custom") {
+    if (regions.preset == RegionPreset::kCustom) {
       if (!g["region1"] || !g["region2"]) {
         r.fail(g, gp, "the custom preset needs both 'region1' and 'region2'");
       }
@@ -387,7 +395,8 @@ void parse_balancing(const Reader& r, const YAML::Node& n, const std::string& pa
       regions.region2 = parse_pieces(r, g["region2"], Reader::join(gp, "region2"));
     } else if (custom) {
       r.fail(g, gp,
-             "region1/region2 need preset 'custom' (or no preset), not '" + regions.preset + "'");
+             "region1/region2 need preset 'custom' (or no preset), not '" +
+                 std::string(to_string(regions.preset)) + "'");
     }
     if (g["depth"]) regions.rectangle_depth = r.positive(g["depth"], Reader::join(gp, "depth"));
     if (g["margin"]) {
@@ -476,7 +485,10 @@ void parse_planning(const Reader& r, const YAML::Node& n, const std::string& pat
     p.strict_obstacles = r.boolean(n["strict_obstacles"], Reader::join(path, "strict_obstacles"));
   }
   if (n["ordering"]) {
-    p.ordering = r.choice(n["ordering"], Reader::join(path, "ordering"), {"load_aware", "paper"});
+    p.ordering = r.choice(n["ordering"], Reader::join(path, "ordering"), {"load_aware", "paper"}) ==
+                         "paper"
+                     ? planning::OrderingMode::kPaper
+                     : planning::OrderingMode::kLoadAware;
   }
 }
 
@@ -652,27 +664,55 @@ model::TrayLoad Scenario::resolved_load() const {
   return total;
 }
 
+std::string_view to_string(RegionPreset p) noexcept {
+  switch (p) {
+    case RegionPreset::kSides:
+      return "sides";
+    case RegionPreset::kRectangles:
+      return "rectangles";
+    case RegionPreset::kEdgeBand:
+      return "edge_band";
+    case RegionPreset::kCustom:
+      return "custom";
+  }
+  return "unknown";
+}
+
 optimization::GraspRegions Scenario::grasp_regions() const {
   const RegionsSection& r = balancing.regions;
-  if (r.preset == "rectangles") {
-    return optimization::rectangle_regions(tray, r.rectangle_depth, r.rectangle_margin);
+  switch (r.preset) {
+    case RegionPreset::kRectangles:
+      return optimization::rectangle_regions(tray, r.rectangle_depth, r.rectangle_margin);
+    case RegionPreset::kSides:
+      return optimization::side_regions(tray, gripper, r.band_min_depth, r.band_max_depth,
+                                        r.exclude_edges);
+    case RegionPreset::kEdgeBand: {
+      const double max_depth = r.band_max_depth > 0.0 ? r.band_max_depth : gripper.finger_length;
+      const auto pieces = optimization::without_pieces(
+          optimization::edge_band_pieces(tray.outline, r.band_min_depth, max_depth),
+          r.exclude_edges);
+      return {optimization::GraspRegion(pieces, "edge_band region1"),
+              optimization::GraspRegion(pieces, "edge_band region2")};
+    }
+    case RegionPreset::kCustom:
+      return {optimization::GraspRegion(r.region1, "balancing.regions.region1"),
+              optimization::GraspRegion(r.region2, "balancing.regions.region2")};
   }
-  if (r.preset == "sides") {
-    return optimization::side_regions(tray, gripper, r.band_min_depth, r.band_max_depth,
-                                      r.exclude_edges);
-  }
-  if (r.preset == "edge_band") {
-    const double max_depth = r.band_max_depth > 0.0 ? r.band_max_depth : gripper.finger_length;
-    const auto pieces = optimization::without_pieces(
-        optimization::edge_band_pieces(tray.outline, r.band_min_depth, max_depth), r.exclude_edges);
-    return {optimization::GraspRegion(pieces, "edge_band region1"),
-            optimization::GraspRegion(pieces, "edge_band region2")};
-  }
-  if (r.preset == "custom") {
-    return {optimization::GraspRegion(r.region1, "balancing.regions.region1"),
-            optimization::GraspRegion(r.region2, "balancing.regions.region2")};
-  }
-  throw_invalid_argument("Scenario", "balancing.regions.preset", r.preset, "unknown preset");
+  throw_invalid_argument("Scenario", "balancing.regions.preset", static_cast<int>(r.preset),
+                         "unknown preset");
+}
+
+optimization::BalancingWeights Scenario::solved_weights() const {
+  return optimization::with_torque_tie_break(balancing.weights, balancing.torque_tie_break);
+}
+
+planning::DmgOptions Scenario::dmg_options() const {
+  planning::DmgOptions options;
+  options.resolution = planning.resolution;
+  // At least 4 angle samples (90 degrees): a coarser circle cannot tell the tray's sides apart.
+  options.angle_samples =
+      static_cast<std::size_t>(std::max(4.0, std::round(kTwoPi / planning.angle_resolution)));
+  return options;
 }
 
 optimization::BalancingProblem Scenario::balancing_problem() const {
@@ -680,7 +720,7 @@ optimization::BalancingProblem Scenario::balancing_problem() const {
   const model::TrayLoad total = resolved_load();
   problem.p_com = total.p_com;
   problem.f_com = total.f_com;
-  problem.weights = balancing.weights;
+  problem.weights = solved_weights();
   optimization::GraspRegions regions = grasp_regions();
   problem.region1 = std::move(regions.region1);
   problem.region2 = std::move(regions.region2);

@@ -1,6 +1,6 @@
 // One COM Kalman filter update (eq. 12-14: observation, prediction, gate, update), in the
 // information form (the default) and the Joseph form, plus the change detector and the F/T
-// preprocessing of one arm. Goals (../shared/facts/performance.md): <= 60 ns per update,
+// preprocessing of one arm. Goals (docs/performance.md): <= 60 ns per update,
 // <= 150 ns for the Joseph form.
 #include <benchmark/benchmark.h>
 

@@ -1,7 +1,7 @@
 // One whole replan of the paper's pipeline (Section III): estimate the COM from one second of
 // wrist-sensor samples (eq. 12-14, 100 updates), solve Problem 1 (eq. 10-11, multi-start
 // SLSQP), plan both sliding paths on the DMG (Algorithm 1, load-aware), IK along each path and
-// time-optimal trajectories, and the execution plan. Goal (../shared/facts/performance.md):
+// time-optimal trajectories, and the execution plan. Goal (docs/performance.md):
 // <= 5 ms median. The DMG is built once per tray and gripper (StandardPlanner's constructor),
 // so it is not part of a replan; its build time is in dmg_benchmark.
 //
@@ -28,7 +28,7 @@ struct ReplanSetup {
   std::vector<std::vector<estimation::ComMeasurement>> samples;  ///< 1 s at 100 Hz per request
 
   ReplanSetup() {
-    mock::MockCellConfig config = mock::MockCellConfig::paper_cell();
+    backend::SimCellConfig config = backend::SimCellConfig::paper_cell();
     mock::MockCell sim(config);
     pipeline::PlanRequest base;
     for (std::size_t i = 0; i < 2; ++i) {

@@ -179,8 +179,10 @@ TEST(CliPlanMotion, AnUnreachableGraspIsReportedPerArmWithoutFailingThePlan) {
   // The far (-y) long edge is out of the YuMi's reach at the default tray pose
   // (docs/motion.md): the DMG plan exists, the motion of the arm sent there does not.
   const std::string scenario = write_file("plan_motion_far.yaml", kScenario);
+  // The paper's ordering: this move would overload arm 2 (limit 2.65 N), which load-aware
+  // ordering refuses before any motion is planned.
   const auto run = run_cli({"plan", "--scenario", scenario, "--target1", "-0.06", "-0.095",
-                            "--target2", "0.12", "-0.01"});
+                            "--target2", "0.12", "-0.01", "--ordering", "paper"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto out = nlohmann::json::parse(run.out);
   ASSERT_EQ(out.at("status"), "ok") << run.out;

@@ -9,7 +9,7 @@ namespace wrench_balancing::pipeline {
 namespace {
 
 TEST(BalancerEndToEnd, TorqueBalancingOnThePaperTray) {
-  mock::MockCellConfig cell = mock::MockCellConfig::paper_cell();
+  backend::SimCellConfig cell = backend::SimCellConfig::paper_cell();
   cell.objects.push_back(
       model::PlacedObject::box("cup", Vector2(0.06, 0.05), 0.05, 0.05, 0.08, 0.1));
   mock::MockCell sim(cell);

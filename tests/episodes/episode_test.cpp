@@ -1,10 +1,13 @@
 // Episodes from scenario files: automatic re-balancing when the COM moves mid-run.
-#include <wrench_balancing/pipeline/episode.hpp>
+#include <wrench_balancing/sim/episode.hpp>
 
 #include <gtest/gtest.h>
 
-namespace wrench_balancing::pipeline {
+namespace wrench_balancing::sim {
 namespace {
+
+using pipeline::BalanceOutcome;
+using pipeline::EventKind;
 
 constexpr const char* kScenario = R"(
 tray: {size: [0.30, 0.20], thickness: 0.002, mass: 0.186}
@@ -25,7 +28,7 @@ TEST(Episode, AComChangeMidRunTriggersRebalancingByItself) {
   const scenario::Scenario s = scenario::load_scenario_string(kScenario, "<test>");
   const EpisodeResult ep = run_episode(s);
   ASSERT_FALSE(ep.dropped) << ep.final_truth.failure;
-  ASSERT_EQ(ep.requests.size(), 2u) << ep.outcome;
+  ASSERT_EQ(ep.requests.size(), 2u) << to_string(ep.outcome);
   // The second request was not asked for: it follows the detected COM change.
   std::size_t changes_after_event = 0;
   for (const auto& e : ep.events) {
@@ -42,4 +45,4 @@ TEST(Episode, AComChangeMidRunTriggersRebalancingByItself) {
 }
 
 }  // namespace
-}  // namespace wrench_balancing::pipeline
+}  // namespace wrench_balancing::sim

@@ -5,11 +5,13 @@
 
 #include <string>
 
-#include <wrench_balancing/pipeline/episode.hpp>
+#include <wrench_balancing/sim/episode.hpp>
 #include <wrench_balancing/scenario/scenario.hpp>
 
-namespace wrench_balancing::pipeline {
+namespace wrench_balancing::sim {
 namespace {
+
+using pipeline::BalanceOutcome;
 
 const std::string kExamples = std::string(WRENCH_BALANCING_SOURCE_DIR) + "/examples/scenarios/";
 
@@ -22,14 +24,14 @@ TEST(ExampleScenarios, EachOneRunsThroughTheWholeLoopOnTheMock) {
     options.stop_when_done = true;
     const EpisodeResult ep = run_episode(s, options);
     ASSERT_FALSE(ep.dropped) << ep.final_truth.failure;
-    ASSERT_FALSE(ep.requests.empty()) << ep.outcome;
+    ASSERT_FALSE(ep.requests.empty()) << to_string(ep.outcome);
     const BalanceOutcome outcome = ep.requests.front().report.outcome;
     EXPECT_TRUE(outcome == BalanceOutcome::kBalanced || outcome == BalanceOutcome::kAlreadyBalanced)
-        << ep.outcome << ": " << ep.requests.front().report.reason << " "
+        << to_string(ep.outcome) << ": " << ep.requests.front().report.reason << " "
         << ep.requests.front().plan_message;
     EXPECT_LE(ep.final_truth.wrenches.tau_e.norm(), ep.initial_truth.wrenches.tau_e.norm() + 1e-3);
   }
 }
 
 }  // namespace
-}  // namespace wrench_balancing::pipeline
+}  // namespace wrench_balancing::sim

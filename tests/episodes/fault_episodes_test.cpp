@@ -14,8 +14,8 @@
 namespace wrench_balancing::pipeline {
 namespace {
 
-using mock::Fault;
-using mock::FaultKind;
+using backend::Fault;
+using backend::FaultKind;
 
 /// What one faulty run did, tick by tick.
 struct FaultRun {
@@ -24,7 +24,7 @@ struct FaultRun {
   std::vector<BalancerState> state;
   std::vector<BalanceReport> reports;  ///< every finished request
   std::vector<Event> events;
-  mock::MockTruth truth;  ///< at the end
+  backend::CellTruth truth;  ///< at the end
   double max_load_ratio = 0.0;
 
   /// Largest joint change of either arm between time t0 and any later tick [rad].
@@ -60,7 +60,7 @@ class FaultEpisode : public ::testing::Test {
 
   /// The paper cell with a cup off-centre; one balancing request at t = 0; `faults` injected.
   static FaultRun run(const std::vector<Fault>& faults, double duration = 14.0) {
-    mock::MockCellConfig config = mock::MockCellConfig::paper_cell();
+    backend::SimCellConfig config = backend::SimCellConfig::paper_cell();
     config.objects.push_back(
         model::PlacedObject::box("cup", Vector2(0.06, 0.05), 0.05, 0.05, 0.08, 0.1));
     config.faults = faults;

@@ -8,12 +8,14 @@
 #include <random>
 #include <string>
 
-#include <wrench_balancing/pipeline/episode.hpp>
+#include <wrench_balancing/sim/episode.hpp>
 #include <wrench_balancing/pipeline/standard_planner.hpp>
 #include <wrench_balancing/scenario/scenario.hpp>
 
-namespace wrench_balancing::pipeline {
+namespace wrench_balancing::sim {
 namespace {
+
+using pipeline::BalanceOutcome;
 
 constexpr const char* kBase = R"(
 tray: {size: [0.30, 0.20], thickness: 0.002, mass: 0.186}
@@ -33,10 +35,10 @@ model::PlacedObject random_box(std::mt19937& rng, const std::string& name) {
 
 /// The largest load either arm would carry with these objects at the initial grasps, as a
 /// fraction of its limit (wrench model, eq. 1-9).
-double initial_load_fraction(const scenario::Scenario& s, const ArmLoadLimits& limits) {
+double initial_load_fraction(const scenario::Scenario& s, const model::ArmLoadLimits& limits) {
   const model::TrayLoad load = s.resolved_load();
   const auto& g = *s.grasps.initial;
-  const PredictedBalance b = predict_balance(g[0].p, g[1].p, load.p_com, load.f_com);
+  const pipeline::PredictedBalance b = pipeline::predict_balance(g[0].p, g[1].p, load.p_com, load.f_com);
   return std::max({b.arm_force[0] / limits.max_force, b.arm_force[1] / limits.max_force,
                    b.arm_torque[0] / limits.max_torque, b.arm_torque[1] / limits.max_torque});
 }
@@ -45,7 +47,7 @@ double initial_load_fraction(const scenario::Scenario& s, const ArmLoadLimits& l
 /// and in half the episodes one more box put down at t in [3, 5] s. Drawn again until the load
 /// at the initial grasps, with every box on, is within 85 % of both arms' limits (a tray that is
 /// overloaded before anything can move is not the Balancer's to save).
-scenario::Scenario random_scenario(std::uint32_t seed, const ArmLoadLimits& limits) {
+scenario::Scenario random_scenario(std::uint32_t seed, const model::ArmLoadLimits& limits) {
   std::mt19937 rng(seed);
   std::uniform_int_distribution<int> count(1, 3);
   std::uniform_real_distribution<double> grasp_y(-0.04, 0.04), event_t(3.0, 5.0), coin(0.0, 1.0);
@@ -73,9 +75,9 @@ scenario::Scenario random_scenario(std::uint32_t seed, const ArmLoadLimits& limi
 }
 
 TEST(RandomEpisodes, HundredSeededEpisodesNeverExceedAPayload) {
-  const ArmLoadLimits limits;  // the YuMi's: 0.5 kg less the gripper; torque as documented
+  const model::ArmLoadLimits limits;  // the YuMi's: 0.5 kg less the gripper; torque as documented
   const scenario::Scenario first = random_scenario(1, limits);
-  StandardPlanner planner(planner_config_from(first));  // one DMG for every episode
+  pipeline::StandardPlanner planner(configure(first).planner);  // one DMG for every episode
   int balanced = 0, rejected = 0, with_event = 0, changed_during_move = 0;
   double final_tau_max = 0.0;
   for (std::uint32_t seed = 1; seed <= 100; ++seed) {
@@ -107,7 +109,7 @@ TEST(RandomEpisodes, HundredSeededEpisodesNeverExceedAPayload) {
     // ends balanced for the load on the tray at its end.
     ASSERT_FALSE(ep.requests.empty());
     if (ep.requests.back().report.outcome != BalanceOutcome::kPlanRejected) {
-      EXPECT_LE(ep.final_truth.wrenches.tau_e.norm(), 0.03) << ep.outcome;
+      EXPECT_LE(ep.final_truth.wrenches.tau_e.norm(), 0.03) << to_string(ep.outcome);
       final_tau_max = std::max(final_tau_max, ep.final_truth.wrenches.tau_e.norm());
     }
   }
@@ -123,4 +125,4 @@ TEST(RandomEpisodes, HundredSeededEpisodesNeverExceedAPayload) {
 }
 
 }  // namespace
-}  // namespace wrench_balancing::pipeline
+}  // namespace wrench_balancing::sim

@@ -201,7 +201,7 @@ std::vector<ToolCalibrationSample> calibration_samples(const ToolParameters& too
 
 ToolParameters yumi_tool() {
   ToolParameters tool;
-  tool.mass = 0.58;  // gripper 0.23 kg + sensor share (../shared/facts/yumi.md)
+  tool.mass = 0.58;  // gripper 0.23 kg + sensor share (docs/yumi_facts.md)
   tool.p_SoC = Vector3(0.0082, 0.0117, 0.052 + 0.066);
   tool.bias_S = Wrench::from_vector(v6(0.4, -0.3, 1.2, 0.02, -0.015, 0.004));
   return tool;

@@ -1,6 +1,12 @@
 // Proves that the real-time paths (filter update in both covariance forms, change detector,
 // ComEstimator, preprocessing) never touch the heap: this test executable replaces the global
 // allocation functions with counting ones.
+// These replacements pair malloc with free on purpose; once inlined (-O1 and up) GCC cannot
+// see that operator new and operator delete here are the same pair and warns.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
+
 #include <gtest/gtest.h>
 
 #include <atomic>

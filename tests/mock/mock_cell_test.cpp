@@ -9,6 +9,11 @@
 namespace wrench_balancing::mock {
 namespace {
 
+using backend::CellTruth;
+using backend::Fault;
+using backend::FaultKind;
+using backend::ObjectEvent;
+using backend::SimCellConfig;
 using robot::ReturnType;
 
 void activate_all(robot::Cell& c) {
@@ -35,7 +40,7 @@ Wrench measured_grasp_wrench(MockCell& sim, int i) {
   EXPECT_EQ(c.arms[k]->read(js), ReturnType::kOk);
   estimation::RawWrenchSample raw;
   raw.F_So_S_raw = sample.F_S;
-  raw.X_BS = MockCell::sensor_pose(sim.yumi(), static_cast<planning::Arm>(i), js.position);
+  raw.X_BS = sim.yumi().sensor_pose(motion::yumi_side(static_cast<planning::Arm>(i)), js.position);
   raw.X_BT = sim.config().X_BT;
   const auto& w = sim.truth().contacts[k];
   raw.p_TG = Vector3(w.p_T.x(), w.p_T.y(), 0.0);
@@ -45,11 +50,11 @@ Wrench measured_grasp_wrench(MockCell& sim, int i) {
 }
 
 TEST(MockCell, PaperCellStartsOnItsGraspsWithTheWrenchModelsLoads) {
-  MockCellConfig config = MockCellConfig::paper_cell();
+  backend::SimCellConfig config = backend::SimCellConfig::paper_cell();
   config.force_noise = 0.0;
   config.torque_noise = 0.0;
   MockCell sim(config);
-  const MockTruth& truth = sim.truth();
+  const backend::CellTruth& truth = sim.truth();
   EXPECT_FALSE(truth.dropped) << truth.failure;
   // Tray only, symmetric grasps: each arm carries half of 186 g.
   EXPECT_NEAR(truth.arm_force[0], 0.5 * 0.186 * kStandardGravity, 1e-9);
@@ -76,7 +81,7 @@ TEST(MockCell, PaperCellStartsOnItsGraspsWithTheWrenchModelsLoads) {
 }
 
 TEST(MockCell, ObjectEventsShiftTheLoad) {
-  MockCellConfig config = MockCellConfig::paper_cell();
+  backend::SimCellConfig config = backend::SimCellConfig::paper_cell();
   ObjectEvent add;
   add.t = 0.5;
   add.object = model::PlacedObject::box("cup", Vector2(0.08, 0.0), 0.05, 0.05, 0.08, 0.1);
@@ -97,7 +102,7 @@ TEST(MockCell, ObjectEventsShiftTheLoad) {
 }
 
 TEST(MockCell, OverloadDropsTheTray) {
-  MockCellConfig config = MockCellConfig::paper_cell();
+  backend::SimCellConfig config = backend::SimCellConfig::paper_cell();
   config.objects.push_back(
       model::PlacedObject::box("brick", Vector2(0.12, 0.0), 0.05, 0.05, 0.05, 0.4));
   MockCell sim(config);
@@ -107,7 +112,7 @@ TEST(MockCell, OverloadDropsTheTray) {
 
 TEST(MockCell, MovingAHoldingArmDragsTheTrayAndSlidingWithBothLosesIt) {
   {
-    MockCell sim(MockCellConfig::paper_cell());
+    MockCell sim(backend::SimCellConfig::paper_cell());
     robot::Cell c = sim.cell();
     activate_all(c);
     robot::JointCommand cmd;
@@ -119,7 +124,7 @@ TEST(MockCell, MovingAHoldingArmDragsTheTrayAndSlidingWithBothLosesIt) {
     EXPECT_NE(sim.truth().failure.find("dragged"), std::string::npos) << sim.truth().failure;
   }
   {
-    MockCell sim(MockCellConfig::paper_cell());
+    MockCell sim(backend::SimCellConfig::paper_cell());
     robot::Cell c = sim.cell();
     activate_all(c);
     ASSERT_EQ(c.grippers[0]->request_slide(4.0), ReturnType::kOk);
@@ -131,7 +136,7 @@ TEST(MockCell, MovingAHoldingArmDragsTheTrayAndSlidingWithBothLosesIt) {
 }
 
 TEST(MockCell, GripperRequestsTakeTheirLatency) {
-  MockCell sim(MockCellConfig::paper_cell());
+  MockCell sim(backend::SimCellConfig::paper_cell());
   robot::Cell c = sim.cell();
   activate_all(c);
   ASSERT_EQ(c.grippers[0]->request_slide(4.0), ReturnType::kOk);
@@ -148,7 +153,7 @@ TEST(MockCell, GripperRequestsTakeTheirLatency) {
 }
 
 TEST(MockCell, ArmsRefuseInvalidReferences) {
-  MockCell sim(MockCellConfig::paper_cell());
+  MockCell sim(backend::SimCellConfig::paper_cell());
   robot::Cell c = sim.cell();
   robot::JointCommand cmd;
   cmd.position = sim.joint_positions()[0];
@@ -162,7 +167,7 @@ TEST(MockCell, ArmsRefuseInvalidReferences) {
 }
 
 TEST(MockCell, SensorFaultsShowInTheSamples) {
-  MockCellConfig config = MockCellConfig::paper_cell();
+  backend::SimCellConfig config = backend::SimCellConfig::paper_cell();
   config.faults.push_back(Fault::on_arm(FaultKind::kSensorNaN, 0.1, 0.2, 0));
   config.faults.push_back(Fault::on_arm(FaultKind::kSensorDropout, 0.3, 0.4, 1));
   config.faults.push_back(Fault::on_arm(FaultKind::kSensorFault, 0.5, 0.6, 0));
@@ -187,7 +192,7 @@ TEST(MockCell, SensorFaultsShowInTheSamples) {
 }
 
 TEST(MockCell, SameSeedSameTrajectoryBitForBit) {
-  MockCellConfig config = MockCellConfig::paper_cell();
+  backend::SimCellConfig config = backend::SimCellConfig::paper_cell();
   config.seed = 42;
   MockCell a(config), b(config);
   robot::Cell ca = a.cell(), cb = b.cell();
@@ -206,7 +211,7 @@ TEST(MockCell, SameSeedSameTrajectoryBitForBit) {
 }
 
 TEST(MockCell, UnreachableInitialGraspIsAClearError) {
-  MockCellConfig config = MockCellConfig::paper_cell();
+  backend::SimCellConfig config = backend::SimCellConfig::paper_cell();
   config.X_BT.translation() += Vector3(2.0, 0.0, 0.0);
   try {
     MockCell sim(config);

@@ -63,7 +63,7 @@ TEST(DmgPathsToTrajectories, PaperTrayPathsSucceedWithoutJumps) {
                               &motions[static_cast<std::size_t>(plan.order[1])]});
     ASSERT_EQ(exec.status, Status::kOk);
     EXPECT_TRUE(verify_one_arm_holds(exec).ok);
-    EXPECT_LT(exec.duration, 10.0);  // facts/performance.md: a balancing run <= 10 s
+    EXPECT_LT(exec.duration, 10.0);  // docs/performance.md: a balancing run <= 10 s
   }
   EXPECT_EQ(planned, 6);
 }

@@ -1,4 +1,4 @@
-// Forward kinematics against the independent check values of facts/yumi.md, the Jacobian against
+// Forward kinematics against the independent check values of docs/yumi_facts.md, the Jacobian against
 // finite differences, and the chain's argument checks.
 #include <gtest/gtest.h>
 

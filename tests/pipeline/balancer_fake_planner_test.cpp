@@ -39,7 +39,7 @@ class FakePlanner : public BalancePlanner {
 };
 
 struct Rig {
-  explicit Rig(mock::MockCellConfig config, FakePlanner::Answer answer)
+  explicit Rig(backend::SimCellConfig config, FakePlanner::Answer answer)
       : sim(config), planner(answer) {
     BalancerOptions options;
     options.tools = config.tools;
@@ -53,8 +53,8 @@ struct Rig {
   std::unique_ptr<Balancer> balancer;
 };
 
-mock::MockCellConfig off_centre_cell() {
-  mock::MockCellConfig c = mock::MockCellConfig::paper_cell();
+backend::SimCellConfig off_centre_cell() {
+  backend::SimCellConfig c = backend::SimCellConfig::paper_cell();
   c.objects.push_back(model::PlacedObject::box("cup", Vector2(0.05, 0.04), 0.05, 0.05, 0.08, 0.1));
   return c;
 }
@@ -93,8 +93,8 @@ TEST(Balancer, APlanThatFailsACheckIsNeverExecuted) {
 }
 
 TEST(Balancer, PersistentInvalidSensorDataAbortsWithoutPlanning) {
-  mock::MockCellConfig c = off_centre_cell();
-  c.faults.push_back(mock::Fault::on_arm(mock::FaultKind::kSensorNaN, 0.2, 100.0, 1));
+  backend::SimCellConfig c = off_centre_cell();
+  c.faults.push_back(backend::Fault::on_arm(backend::FaultKind::kSensorNaN, 0.2, 100.0, 1));
   Rig rig(c, FakePlanner::Answer::kFail);
   rig.balancer->request_balance();
   rig.balancer->run_until(3.0);
@@ -105,8 +105,8 @@ TEST(Balancer, PersistentInvalidSensorDataAbortsWithoutPlanning) {
 }
 
 TEST(Balancer, ABriefDropoutIsSkippedNotFatal) {
-  mock::MockCellConfig c = off_centre_cell();
-  c.faults.push_back(mock::Fault::on_arm(mock::FaultKind::kSensorDropout, 0.2, 0.3, 0));
+  backend::SimCellConfig c = off_centre_cell();
+  c.faults.push_back(backend::Fault::on_arm(backend::FaultKind::kSensorDropout, 0.2, 0.3, 0));
   Rig rig(c, FakePlanner::Answer::kFail);
   rig.balancer->run_until(1.0);
   EXPECT_EQ(rig.balancer->state(), BalancerState::kIdle);
@@ -114,7 +114,7 @@ TEST(Balancer, ABriefDropoutIsSkippedNotFatal) {
 }
 
 TEST(Balancer, IncompleteCellIsRejected) {
-  mock::MockCell sim(mock::MockCellConfig::paper_cell());
+  mock::MockCell sim(backend::SimCellConfig::paper_cell());
   robot::Cell cell = sim.cell();
   cell.sensors[1] = nullptr;
   FakePlanner planner(FakePlanner::Answer::kFail);

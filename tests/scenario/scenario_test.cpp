@@ -48,7 +48,7 @@ TEST(Scenario, FieldsLandWhereDocumented) {
   EXPECT_DOUBLE_EQ(s.balancing.weights.alpha, 10.0);
   EXPECT_DOUBLE_EQ(s.balancing.weights.beta, 100.0);
   EXPECT_EQ(s.balancing.weights.penalty, optimization::DistancePenalty::kSmooth);
-  EXPECT_EQ(s.balancing.regions.preset, "rectangles");
+  EXPECT_EQ(s.balancing.regions.preset, RegionPreset::kRectangles);
   ASSERT_TRUE(s.grasps.initial.has_value());
   EXPECT_NEAR((*s.grasps.initial)[1].theta, M_PI, 1e-15);
   EXPECT_NEAR(s.planning.angle_resolution, 5.0 * M_PI / 180.0, 1e-15);
@@ -74,7 +74,7 @@ objects:
   EXPECT_NEAR(load.p_com.x(), (0.2 * 0.1 + 0.4 * -0.09) / m, 1e-12);
   EXPECT_NEAR(load.p_com.y(), (0.2 * 0.05 + 0.4 * 0.01 + 0.2 * -0.05) / m, 1e-12);
   // Default: each grasp on its side, where the fingers can pinch (the planner needs DMG nodes).
-  EXPECT_EQ(s.balancing.regions.preset, "sides");
+  EXPECT_EQ(s.balancing.regions.preset, RegionPreset::kSides);
   EXPECT_DOUBLE_EQ(s.balancing.weights.gamma, 1000.0);
 }
 
@@ -93,7 +93,7 @@ balancing:
       - [[0.1, -0.1], [0.15, -0.1], [0.15, 0.0], [0.1, 0.0]]
       - [[0.1, 0.0], [0.15, 0.0], [0.15, 0.1], [0.1, 0.1]]
 )");
-  EXPECT_EQ(custom.balancing.regions.preset, "custom");
+  EXPECT_EQ(custom.balancing.regions.preset, RegionPreset::kCustom);
   const auto regions = custom.grasp_regions();
   EXPECT_EQ(regions.region1.size(), 1u);
   EXPECT_EQ(regions.region2.size(), 2u);

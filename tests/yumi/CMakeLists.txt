@@ -13,8 +13,8 @@ if(NOT WB_CPPHTTPLIB_FOUND OR NOT TARGET OpenSSL::Crypto)
                   "libcrypto (libssl-dev, pulled in by libcpp-httplib-dev) for the fake RWS server")
   return()
 endif()
-wrench_balancing_add_test_area(yumi wrench_balancing::yumi PkgConfig::WB_CPPHTTPLIB
-  OpenSSL::Crypto protobuf::libprotobuf Threads::Threads)
+wrench_balancing_add_tests(yumi AREAS yumi LIBRARIES wrench_balancing::yumi
+  PkgConfig::WB_CPPHTTPLIB OpenSSL::Crypto protobuf::libprotobuf Threads::Threads)
 # The fakes build EgmRobot / parse EgmSensor with the generated messages; their code lives in
 # wrench_balancing_yumi, only the header directory is needed here.
 target_include_directories(yumi_test PRIVATE

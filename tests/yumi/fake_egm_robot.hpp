@@ -39,7 +39,7 @@ struct RobotPacket {
   double utilization = 42.5;         ///< [%]
 };
 
-/// EgmRobot built byte by byte from the field numbers in facts/yumi.md §3.
+/// EgmRobot built byte by byte from the field numbers in docs/yumi_facts.md §3.
 inline std::vector<std::uint8_t> wire_robot_packet(const RobotPacket& p) {
   auto doubles = [&p](Wire& w, const std::vector<double>& v) {
     if (p.packed) {

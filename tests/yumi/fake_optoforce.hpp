@@ -20,7 +20,7 @@
 
 namespace wrench_balancing::yumi::test {
 
-/// 36-byte record, big-endian, written byte by byte (facts/yumi.md §5).
+/// 36-byte record, big-endian, written byte by byte (docs/yumi_facts.md §5).
 inline std::vector<std::uint8_t> optoforce_record(std::uint32_t sequence, std::uint32_t counter,
                                                   std::uint32_t status,
                                                   const std::array<std::int32_t, 6>& counts) {

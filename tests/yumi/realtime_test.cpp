@@ -1,6 +1,12 @@
 // The real-time calls (read/write/hold, gripper requests, status) must not allocate: this file
 // replaces the global operator new with one that counts the allocations of the calling thread
 // while counting is switched on.
+// These replacements pair malloc with free on purpose; once inlined (-O1 and up) GCC cannot
+// see that operator new and operator delete here are the same pair and warns.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
+
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -38,8 +44,9 @@ using robot::ReturnType;
 
 TEST(RealTime, ReadWriteHoldAndRequestsDoNotAllocate) {
   // The counter itself works.
+  // (through a volatile pointer: an optimiser may otherwise elide a new/delete pair)
   t_counting = true;
-  auto* probe = new int(3);
+  int* volatile probe = new int(3);
   t_counting = false;
   delete probe;
   ASSERT_EQ(t_allocations, 1u);

@@ -89,8 +89,7 @@ class ChangeDetector {
                           const Matrix3& observation_covariance = 0.1 * Matrix3::Identity())
       : options_(options) {
     options_.validate();
-    Eigen::LLT<Matrix3> llt(observation_covariance);
-    if (!observation_covariance.allFinite() || llt.info() != Eigen::Success) {
+    if (!is_positive_definite(observation_covariance)) {
       throw_invalid_argument("ChangeDetector", "observation_covariance",
                              observation_covariance.diagonal().transpose(),
                              "must be finite and positive definite");
@@ -150,12 +149,11 @@ class ChangeDetector {
     if (n_win_ < options_.window || n_ref_ < options_.min_reference_samples) return result;
 
     result.armed = true;
-    const Eigen::LDLT<Matrix2> ref(A_ref_);
-    const Vector2 p_ref = ref.solve(b_ref_);
+    const Matrix2 A_ref_inv = inverse2(A_ref_);
+    const Vector2 p_ref = A_ref_inv * b_ref_;
     const Vector2 r = d_ - J_ * p_ref;
-    const Matrix2 cov = J_ + J_ * ref.solve(J_);
-    const Eigen::LDLT<Matrix2> cov_ldlt(cov);
-    result.com_statistic = r.dot(cov_ldlt.solve(r));
+    const Matrix2 cov = J_ + J_ * A_ref_inv * J_;
+    result.com_statistic = r.dot(inverse2(cov) * r);
     if (weight_variance_ > 0.0) {
       const double n_w = static_cast<double>(n_win_);
       const double n_r = static_cast<double>(n_ref_);
@@ -176,7 +174,7 @@ class ChangeDetector {
   /// Least-squares COM of the reference, (x, y) in T [m]; zero before any reference sample.
   Vector2 reference_estimate() const noexcept {
     if (n_ref_ == 0) return Vector2::Zero();
-    return Eigen::LDLT<Matrix2>(A_ref_).solve(b_ref_);
+    return inverse2(A_ref_) * b_ref_;
   }
   /// Observations in the reference.
   std::size_t reference_samples() const noexcept { return n_ref_; }

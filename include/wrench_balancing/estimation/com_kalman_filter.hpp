@@ -24,12 +24,11 @@
 #include <string_view>
 #include <type_traits>
 
-#include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
 #include <wrench_balancing/core/assert.hpp>
 #include <wrench_balancing/core/math.hpp>
+#include <wrench_balancing/core/small_matrix.hpp>
 #include <wrench_balancing/core/status.hpp>
 #include <wrench_balancing/core/types.hpp>
 #include <wrench_balancing/estimation/chi_square.hpp>
@@ -170,19 +169,12 @@ struct ComKalmanFilterOptions {
   /// Throws std::invalid_argument naming the bad field.
   void validate() const {
     const char* where = "ComKalmanFilterOptions";
-    auto is_spd = [](const auto& m) {
-      if (!m.allFinite() || !m.isApprox(m.transpose(), 1e-12)) return false;
-      Eigen::LLT<std::decay_t<decltype(m)>> llt(m);
-      return llt.info() == Eigen::Success;
-    };
-    if (!is_spd(observation_covariance)) {
+    if (!is_positive_definite(observation_covariance)) {
       throw_invalid_argument(where, "observation_covariance",
                              observation_covariance.diagonal().transpose(),
                              "must be finite, symmetric and positive definite");
     }
-    const Eigen::SelfAdjointEigenSolver<Matrix2> q_eig(process_noise);
-    if (!process_noise.allFinite() || !process_noise.isApprox(process_noise.transpose(), 1e-12) ||
-        q_eig.eigenvalues().minCoeff() < 0.0) {
+    if (!is_positive_semidefinite(process_noise)) {
       throw_invalid_argument(where, "process_noise", process_noise.diagonal().transpose(),
                              "must be finite, symmetric and positive semi-definite");
     }
@@ -190,7 +182,7 @@ struct ComKalmanFilterOptions {
       throw_invalid_argument(where, "initial_estimate", initial_estimate.transpose(),
                              "must be finite");
     }
-    if (!is_spd(initial_covariance)) {
+    if (!is_positive_definite(initial_covariance)) {
       throw_invalid_argument(where, "initial_covariance", initial_covariance.diagonal().transpose(),
                              "must be finite, symmetric and positive definite");
     }
@@ -312,13 +304,6 @@ class ComKalmanFilter {
   const Matrix3& observation_information() const noexcept { return R_inv_; }
 
  private:
-  static Matrix2 inverse2(const Matrix2& A) noexcept {
-    const double det = A(0, 0) * A(1, 1) - A(0, 1) * A(1, 0);
-    Matrix2 inv;
-    inv << A(1, 1), -A(0, 1), -A(1, 0), A(0, 0);
-    return inv / det;
-  }
-
   void update_with(const ComObservation& o, ComUpdateResult& result) noexcept {
     const Matrix32& C = o.C;
     result.innovation = o.z - C * s_;  // y = z - C s
@@ -338,14 +323,14 @@ class ComKalmanFilter {
       P_ = 0.5 * (P_post + P_post.transpose());
     } else {
       const Matrix3 S = C * P_ * C.transpose() + options_.observation_covariance;
-      const Eigen::LLT<Matrix3> llt(S);
-      const Vector3 S_inv_y = llt.solve(y);
+      const Matrix3 S_inv = S.inverse();  // 3x3 SPD: the closed-form inverse is exact enough
+      const Vector3 S_inv_y = S_inv * y;
       result.nis = y.dot(S_inv_y);
       if (!(result.nis <= gate_threshold_)) {
         result.status = ComUpdateStatus::kInnovationGate;
         return;
       }
-      const Matrix23 K = (llt.solve(C * P_)).transpose();  // K = P C^T S^-1
+      const Matrix23 K = P_ * C.transpose() * S_inv;  // K = P C^T S^-1
       s_ += K * y;
       const Matrix2 A = Matrix2::Identity() - K * C;
       const Matrix2 P_post =

@@ -5,7 +5,7 @@
 /// of the fingers, origin at the tool centre point (TCP): the middle of the finger pads at the
 /// contact. In the tray plane, a grasp is a contact point p (where the fingertips are) and an
 /// approach angle theta: z_G = (cos theta, sin theta, 0) in T, pointing into the tray.
-/// Defaults: the YuMi SmartGripper (../shared/facts/yumi.md).
+/// Defaults: the YuMi SmartGripper (docs/yumi_facts.md).
 
 #include <cmath>
 #include <string>

@@ -72,6 +72,16 @@ struct BalancingWeights {
   }
 };
 
+/// The weights Problem 1 is solved with when a torque tie-break is asked for. With beta = 0
+/// (force balancing only) Problem 1 has a whole family of optimal grasps (any pair with the COM
+/// halfway along the grasp line); a tie-break > 0 picks the one with a low torque by solving with
+/// beta = tie_break * alpha instead. 0 solves the paper's problem exactly. Beyond the paper; the
+/// paper notes that its successful force-balancing runs were those that also lowered the torque.
+inline BalancingWeights with_torque_tie_break(BalancingWeights w, double tie_break) {
+  if (w.beta == 0.0 && tie_break > 0.0) w.beta = tie_break * w.alpha;
+  return w;
+}
+
 /// The three terms of the cost at one configuration (already weighted).
 struct BalancingCostTerms {
   double force = 0.0;     ///< alpha (r'_1 - r'_2)^2, or alpha ||f_e||^2 in the wrench form

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <wrench_balancing/core/status.hpp>
@@ -26,6 +27,13 @@ struct PlanRequest {
   std::array<planning::ContactWaypoint, 2> grasps{};  ///< where the grippers are now
   std::array<robot::JointVector, 2> q{};              ///< the arms' joints now [rad]
   RigidTransform X_BT = RigidTransform::Identity();   ///< tray pose (vision)
+  /// Target grasp points p1*, p2* chosen by the caller: when set, the planner skips Problem 1
+  /// and plans to these (e.g. `wrench_balancing plan --target1 X Y --target2 X Y`).
+  std::optional<std::array<Vector2, 2>> targets;
+  /// false: stop after the contact paths (Algorithm 1): the plan then has paths, order and
+  /// predicted loads along the paths, but no motions and no execution plan, so a Balancer
+  /// would refuse it. For tools that study the planning alone (`plan --no-motion`).
+  bool plan_motion = true;
 };
 
 /// Predicted balance errors and loads of one configuration (wrench model, eq. 1-9).

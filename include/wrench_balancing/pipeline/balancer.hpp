@@ -217,6 +217,11 @@ class Balancer {
   void abort(std::string_view reason, int arm, double value, robot::Time now);
   void hold_all() noexcept;
   void stream_holds(int except_arm) noexcept;
+  bool check_safety(robot::Time now);
+  void update_estimate(bool usable, robot::Time now);
+  void on_idle(robot::Time now);
+  void on_estimating(bool usable, robot::Time now);
+  void on_verifying(robot::Time now);
   void do_planning(robot::Time now);
   void do_checking(robot::Time now);
   void do_executing(robot::Time now);

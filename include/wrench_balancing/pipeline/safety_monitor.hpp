@@ -10,21 +10,13 @@
 #include <string_view>
 
 #include <wrench_balancing/core/wrench.hpp>
+#include <wrench_balancing/model/payload.hpp>
 #include <wrench_balancing/robot/interfaces.hpp>
 
 namespace wrench_balancing::pipeline {
 
-/// Limits of one arm on the load the tray puts on its gripper (tool weight already removed).
-struct ArmLoadLimits {
-  /// Force limit [N]: the YuMi's 0.5 kg payload less the 0.23 kg SmartGripper, times g.
-  double max_force = (0.5 - 0.23) * kStandardGravity;
-  /// Torque limit about the grasp point [N m]; not published by ABB, an assumption (see
-  /// docs/pipeline.md): 0.5 kg at 6 cm.
-  double max_torque = 0.5 * kStandardGravity * 0.06;
-};
-
 struct SafetyLimits {
-  std::array<ArmLoadLimits, 2> arms{};
+  std::array<model::ArmLoadLimits, 2> arms{};
   double max_wrench_age = 0.050;       ///< a wrench older than this is stale [s]
   double max_pose_age = 1.0;           ///< a tray pose older than this is stale [s]
   double max_joint_state_age = 0.050;  ///< [s]

@@ -31,11 +31,9 @@ struct StandardPlannerConfig {
   /// Objects the planner knows about (e.g. seen by the camera): DMG obstacles.
   std::vector<model::PlacedObject> known_objects;
   optimization::BalancingWeights weights;
-  /// With beta = 0 (force balancing only), Problem 1 has a whole family of optimal grasps (any
-  /// pair with the COM halfway along the grasp line). Beyond the paper, ties are broken toward
-  /// a low torque by using beta = this * alpha; 0 keeps the paper's problem exactly. The paper
-  /// notes that its successful force-balancing runs were the ones that also lowered the torque.
-  double redundancy_torque_weight = 0.01;
+  /// With beta = 0, Problem 1 is solved with beta = torque_tie_break * alpha
+  /// (optimization::with_torque_tie_break); 0 (default) solves `weights` exactly.
+  double torque_tie_break = 0.0;
   /// The grasp regions g_i(p_i) <= 0; default: each grasp on its side, in the graspable band,
   /// without the outline edges in `unreachable_edges`.
   optimization::GraspRegions regions;
@@ -62,18 +60,32 @@ class StandardPlanner final : public BalancePlanner {
 
   const planning::Dmg& dmg() const noexcept { return dmg_; }
   const StandardPlannerConfig& config() const noexcept { return config_; }
-  /// The optimiser's answer of the last plan() call.
+  /// The weights Problem 1 is solved with (`weights` with the tie-break applied).
+  optimization::BalancingWeights solved_weights() const noexcept {
+    return optimization::with_torque_tie_break(config_.weights, config_.torque_tie_break);
+  }
+  /// The optimiser's answer of the last plan() call (unset when the request gave targets).
   const optimization::BalancingResult& last_optimization() const noexcept { return last_opt_; }
-  /// Algorithm 1's answer of the last plan() call.
+  /// Algorithm 1's problem and answer of the last plan() call.
+  const planning::InHandProblem& last_in_hand_problem() const noexcept { return in_hand_problem_; }
   const planning::InHandPlan& last_in_hand() const noexcept { return last_in_hand_; }
+  /// The objects the planner avoids (StandardPlannerConfig::known_objects).
+  const planning::ObstacleSet& objects() const noexcept { return objects_; }
 
  private:
+  /// Peak predicted loads over the whole sequence (the arms move in `order`, arm order[n] along
+  /// *moves[n]) and the balance after it, into `plan`.
+  static void track_loads(const PlanRequest& request, const std::array<int, 2>& order,
+                          const std::array<const planning::ContactPath*, 2>& moves,
+                          BalancePlan& plan);
+
   StandardPlannerConfig config_;
   planning::Dmg dmg_;
   motion::YumiModel yumi_;
   planning::InHandWorkspace workspace_;
   planning::ObstacleSet objects_;
   optimization::BalancingResult last_opt_;
+  planning::InHandProblem in_hand_problem_;
   planning::InHandPlan last_in_hand_;
 };
 

@@ -12,6 +12,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -22,6 +23,8 @@
 #include <wrench_balancing/optimization/balancing_cost.hpp>
 #include <wrench_balancing/optimization/balancing_solver.hpp>
 #include <wrench_balancing/optimization/grasp_region.hpp>
+#include <wrench_balancing/planning/dmg.hpp>
+#include <wrench_balancing/planning/in_hand_planner.hpp>
 
 namespace wrench_balancing::scenario {
 
@@ -54,12 +57,20 @@ struct LoadSection {
 };
 
 /// `balancing.regions:` where the grasps may go.
+/// Where `balancing.regions.preset` puts the grasp regions g_i(p_i) <= 0.
+enum class RegionPreset : std::uint8_t {
+  kSides,       ///< "sides" (default): each grasp on its side, in the edge band fingers can pinch
+  kRectangles,  ///< "rectangles": Fig. 3's regions, which include points no gripper can pinch
+                ///< (fine for the optimiser alone, not for planning)
+  kEdgeBand,    ///< "edge_band": the whole band for both grasps
+  kCustom,      ///< "custom": region1 / region2 given as convex pieces
+};
+
+/// The YAML spelling of a preset.
+std::string_view to_string(RegionPreset p) noexcept;
+
 struct RegionsSection {
-  /// "sides" (default: each grasp on its side, in the edge band the fingers can pinch),
-  /// "rectangles" (Fig. 3's regions, which include points no gripper can pinch: fine for the
-  /// optimiser alone, not for planning), "edge_band" (the whole band for both grasps), or
-  /// "custom" (region1 / region2 given as convex pieces).
-  std::string preset = "sides";
+  RegionPreset preset = RegionPreset::kSides;
   std::vector<model::Polygon2> region1;  ///< convex pieces of grasp 1's region (custom) [m]
   std::vector<model::Polygon2> region2;  ///< convex pieces of grasp 2's region (custom) [m]
   double rectangle_depth = 0.0;          ///< rectangles: depth from each short end; 0 = a third [m]
@@ -73,7 +84,10 @@ struct RegionsSection {
 
 /// `balancing:` Problem 1's weights, regions and multi-start.
 struct BalancingSection {
-  optimization::BalancingWeights weights;
+  optimization::BalancingWeights weights;  ///< as written in the file
+  /// `torque_tie_break`: with beta = 0, solve with beta = this * alpha (see
+  /// optimization::with_torque_tie_break); 0 (default) solves the file's weights exactly.
+  double torque_tie_break = 0.0;
   RegionsSection regions;
   optimization::MultiStartOptions multistart;
 };
@@ -96,7 +110,8 @@ struct PlanningSection {
       5.0 * 3.14159265358979323846 / 180.0;  ///< DMG angle step [rad] (file: _deg)
   double obstacle_cost = 1000.0;             ///< cost factor of an edge crossing an obstacle [-]
   bool strict_obstacles = true;              ///< true: remove crossing edges; false: penalise
-  std::string ordering = "load_aware";       ///< "load_aware" or "paper"
+  /// "load_aware" (default) or "paper".
+  planning::OrderingMode ordering = planning::OrderingMode::kLoadAware;
 };
 
 /// `estimation:` the COM Kalman filter (paper: 0.1 I observation, 0.01 I process noise).
@@ -150,8 +165,12 @@ struct Scenario {
   model::TrayLoad resolved_load() const;
   /// The grasp regions of `balancing.regions` for this tray and gripper.
   optimization::GraspRegions grasp_regions() const;
-  /// Problem 1 for this scenario (resolved load, weights, regions).
+  /// The weights Problem 1 is solved with: the file's, with the torque tie-break applied.
+  optimization::BalancingWeights solved_weights() const;
+  /// Problem 1 for this scenario (resolved load, solved_weights(), regions).
   optimization::BalancingProblem balancing_problem() const;
+  /// The DMG discretisation of `planning:` (resolution, angle samples from angle_resolution).
+  planning::DmgOptions dmg_options() const;
   /// The multi-start options, with `initial` set from grasps.initial when present.
   optimization::MultiStartOptions multistart_options() const;
 };

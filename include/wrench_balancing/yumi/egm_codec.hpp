@@ -4,7 +4,7 @@
 /// The codec hides protobuf (pimpl): EgmRobot bytes -> EgmRobotMessage, EgmSensorMessage ->
 /// EgmSensor bytes. Units: the wire carries degrees (and deg/s); these structs carry radians in
 /// the chain order of motion::YumiModel (ABB axes 1, 2, 7, 3, 4, 5, 6). On the wire joints[0..5]
-/// are ABB axes 1-6 and externalJoints[0] is ABB axis 7 (facts/yumi.md §3).
+/// are ABB axes 1-6 and externalJoints[0] is ABB axis 7 (docs/yumi_facts.md §3).
 
 #include <cstddef>
 #include <cstdint>

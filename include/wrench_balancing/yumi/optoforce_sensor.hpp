@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// OptoForce / OnRobot HEX six-axis F/T sensor on its Ethernet DAQ (facts/yumi.md §5): a UDP
+/// OptoForce / OnRobot HEX six-axis F/T sensor on its Ethernet DAQ (docs/yumi_facts.md §5): a UDP
 /// client that sends 8-byte big-endian commands (header 0x1234, command, data) to the sensor's
 /// port 49152 and receives 36-byte big-endian records (sequence, sample counter, status, six
 /// int32 counts Fx Fy Fz Tx Ty Tz). Counts become N and N m with configurable scales.
@@ -22,7 +22,7 @@
 
 namespace wrench_balancing::yumi {
 
-/// Ethernet DAQ command words (facts/yumi.md §5).
+/// Ethernet DAQ command words (docs/yumi_facts.md §5).
 enum class OptoForceCommand : std::uint16_t {
   kStop = 0x0000,
   kStartStreaming = 0x0002,  ///< data = sample count, 0 = endless

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Robot Web Services client (RWS 1.0, RobotWare 6; facts/yumi.md §4) on libcurl: HTTP with
+/// Robot Web Services client (RWS 1.0, RobotWare 6; docs/yumi_facts.md §4) on libcurl: HTTP with
 /// digest authentication, the controller's session cookie kept between requests, form-encoded
 /// POSTs, XHTML replies. Not real-time: every call blocks (bounded by the configured timeouts)
 /// and allocates. Network outcomes are values (RwsResult), never exceptions. One client per

@@ -79,7 +79,7 @@ void setup_model(CLI::App& app) {
   app.callback([args] { run_model(*args); });
 }
 
-const bool kRegistered = register_command(
+const bool kModelRegistered = register_command(
     {"model", "Evaluate the wrench model, eq. (1)-(9), for one grasp configuration (JSON out)",
      setup_model});
 

@@ -124,6 +124,11 @@ void run_optimize(const OptimizeArguments& args) {
   out["tau_e"] = defined ? to_json_array(q.tau_e) : Json(nullptr);
   out["f_e_norm"] = defined ? Json(q.f_e.norm()) : Json(nullptr);
   out["tau_e_norm"] = defined ? Json(q.tau_e.norm()) : Json(nullptr);
+  out["weights"] = {{"alpha", problem.weights.alpha},
+                    {"beta", problem.weights.beta},
+                    {"gamma", problem.weights.gamma},
+                    {"d_min", problem.weights.d_min},
+                    {"torque_tie_break", sc.balancing.torque_tie_break}};
   out["p_com"] = to_json_array(problem.p_com);
   out["f_com"] = to_json_array(problem.f_com);
   out["max_violation"] = r.max_violation;
@@ -182,7 +187,7 @@ void setup_optimize(CLI::App& app) {
   app.callback([args] { run_optimize(*args); });
 }
 
-const bool kRegistered = register_command(
+const bool kOptimizeRegistered = register_command(
     {"optimize", "Solve Problem 1 (eq. 10-11): balancing grasp points for a COM (JSON out)",
      setup_optimize});
 

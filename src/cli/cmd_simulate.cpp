@@ -8,10 +8,11 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 
-#include <wrench_balancing/pipeline/episode.hpp>
+#include <wrench_balancing/sim/episode.hpp>
 #include <wrench_balancing/scenario/scenario.hpp>
 
 #include "command_registry.hpp"
@@ -59,6 +60,7 @@ struct SimulateArguments {
   bool json = false;
   bool print_scenario = false;
   bool no_files = false;
+  std::string backend = "mock";
 };
 
 std::string fmt(double v, int precision = 3) {
@@ -67,7 +69,7 @@ std::string fmt(double v, int precision = 3) {
   return s.str();
 }
 
-void write_trace_csv(const std::string& path, const pipeline::EpisodeResult& ep) {
+void write_trace_csv(const std::string& path, const sim::EpisodeResult& ep) {
   std::ofstream f(path);
   if (!f) throw UsageError("cannot write '" + path + "'");
   f << "t_s,state,moving_arm,force_error_n,torque_error_nm,true_force_error_n,"
@@ -93,11 +95,21 @@ void run_simulate(const SimulateArguments& args) {
                              ? scenario::load_scenario_string(kDefaultScenario, "<default demo>")
                              : scenario::load_scenario_file(args.scenario_path);
   if (args.seed_set) s.simulation.seed = args.seed;
-  pipeline::EpisodeOptions options;
+  const std::optional<sim::Backend> backend = sim::parse_backend(args.backend);
+  if (!backend) throw UsageError("--backend = '" + args.backend + "': expected mock or mujoco");
+  if (!sim::backend_available(*backend)) {
+    throw UsageError("--backend " + args.backend +
+                     ": this build has no MuJoCo backend (install libmujoco-dev and libqhull-dev, "
+                     "then reconfigure)");
+  }
+  sim::EpisodeOptions options;
   options.duration = args.duration;
-  const pipeline::EpisodeResult ep = pipeline::run_episode(s, options);
+  const sim::RunConfiguration config = sim::configure(s);
+  pipeline::StandardPlanner planner(config.planner);
+  const sim::EpisodeResult ep = sim::run_episode(s, planner, options, *backend);
 
-  const double limit = (s.robot.payload - s.gripper.mass) * kStandardGravity;
+  // The same limit the Balancer and the cell use (sim::configure).
+  const double limit = config.cell.payload[0].max_force;
   std::vector<std::string> files;
   if (!args.no_files) {
     std::filesystem::create_directories(args.out_dir);
@@ -110,8 +122,8 @@ void run_simulate(const SimulateArguments& args) {
     files = {base + "trace.csv", base + "top_view.svg", base + "errors.svg"};
   }
 
-  const pipeline::RequestRecord* first = ep.requests.empty() ? nullptr : &ep.requests.front();
-  const pipeline::RequestRecord* last = ep.requests.empty() ? nullptr : &ep.requests.back();
+  const sim::RequestRecord* first = ep.requests.empty() ? nullptr : &ep.requests.front();
+  const sim::RequestRecord* last = ep.requests.empty() ? nullptr : &ep.requests.back();
   double plan_ms = 0.0, exec_s = 0.0;
   for (const auto& r : ep.requests) {
     plan_ms = std::max(plan_ms, r.report.plan_time_ms);
@@ -120,8 +132,15 @@ void run_simulate(const SimulateArguments& args) {
   if (args.json) {
     Json out;
     out["scenario"] = s.name;
+    out["backend"] = ep.backend;
+    const optimization::BalancingWeights w = planner.solved_weights();
+    out["weights"] = {{"alpha", w.alpha},
+                      {"beta", w.beta},
+                      {"gamma", w.gamma},
+                      {"d_min", w.d_min},
+                      {"torque_tie_break", config.planner.torque_tie_break}};
     out["seed"] = s.simulation.seed;
-    out["outcome"] = ep.outcome;
+    out["outcome"] = std::string(sim::to_string(ep.outcome));
     out["initial_force_error_n"] = first ? first->report.initial_force_error : 0.0;
     out["final_force_error_n"] = last ? last->report.final_force_error : 0.0;
     out["initial_torque_error_nm"] = first ? first->report.initial_torque_error : 0.0;
@@ -157,7 +176,8 @@ void run_simulate(const SimulateArguments& args) {
     return;
   }
   std::cout << "wrench_balancing simulate: " << (s.name.empty() ? "scenario" : s.name) << " ("
-            << s.source << "), seed " << s.simulation.seed << ", " << fmt(ep.simulated_time, 1)
+            << s.source << ") on the " << ep.backend << " backend, seed " << s.simulation.seed
+            << ", " << fmt(ep.simulated_time, 1)
             << " s simulated in " << fmt(ep.wall_time_ms, 0) << " ms\n\n";
   if (ep.requests.empty()) std::cout << "no balancing request finished.\n";
   int n = 0;
@@ -186,7 +206,7 @@ void run_simulate(const SimulateArguments& args) {
     std::cout << "  planning " << fmt(rep.plan_time_ms, 2) << " ms, execution "
               << fmt(rep.execution_time, 2) << " s\n\n";
   }
-  std::cout << "outcome: " << ep.outcome << "; peak arm load " << fmt(ep.max_arm_force, 2)
+  std::cout << "outcome: " << sim::to_string(ep.outcome) << "; peak arm load " << fmt(ep.max_arm_force, 2)
             << " N of " << fmt(limit, 2) << " N";
   if (ep.dropped) std::cout << " -- the tray was dropped: " << ep.final_truth.failure;
   std::cout << "\n";
@@ -203,13 +223,16 @@ void setup_simulate(CLI::App& app) {
   app.add_option("--duration", args->duration, "simulated time [s] (default: the scenario's)");
   app.add_option("--out", args->out_dir, "folder for trace.csv, top_view.svg, errors.svg")
       ->capture_default_str();
+  app.add_option("--backend", args->backend,
+                 "simulated cell: mock (quasi-static, default) or mujoco (physics)")
+      ->capture_default_str();
   app.add_flag("--json", args->json, "print the summary as JSON");
   app.add_flag("--no-files", args->no_files, "write no trace or pictures");
   app.add_flag("--print-scenario", args->print_scenario, "print the built-in demo scenario");
   app.callback([args] { run_simulate(*args); });
 }
 
-const bool kRegistered = register_command(
+const bool kSimulateRegistered = register_command(
     {"simulate",
      "Run the whole system on the mock backend: estimate, optimise, plan, execute one arm at a "
      "time, verify (the main job)",

@@ -8,16 +8,17 @@
 #include <string>
 #include <vector>
 
+#include <wrench_balancing/core/small_matrix.hpp>
 #include <wrench_balancing/io/svg.hpp>
 #include <wrench_balancing/model/tray.hpp>
-#include <wrench_balancing/pipeline/episode.hpp>
+#include <wrench_balancing/sim/episode.hpp>
 
 namespace wrench_balancing::cli {
 
 inline const char* kArmColour[2] = {"#1f77b4", "#d62728"};
 
 /// Top view of one episode.
-inline io::SvgDocument top_view(const model::TrayModel& tray, const pipeline::EpisodeResult& ep,
+inline io::SvgDocument top_view(const model::TrayModel& tray, const sim::EpisodeResult& ep,
                                 const std::string& title) {
   const auto [lo, hi] = tray.outline.bounding_box();
   const Vector2 pad(0.06, 0.05);
@@ -65,10 +66,10 @@ inline io::SvgDocument top_view(const model::TrayModel& tray, const pipeline::Ep
   svg.line(c - Vector2(s, -s), c + Vector2(s, -s), {"#000000", "none", 2.0});
   if (!ep.requests.empty()) {
     const auto& r = ep.requests.back().report;
-    const Eigen::SelfAdjointEigenSolver<Matrix2> eig(r.com_covariance);
+    const SymmetricEigen2 eig = symmetric_eigen(r.com_covariance);
     const double chi2_95 = 5.991;  // 2 dof
-    const Vector2 ev = eig.eigenvalues().cwiseMax(0.0);
-    const Vector2 major = eig.eigenvectors().col(1);
+    const Vector2 ev = eig.values.cwiseMax(0.0);
+    const Vector2 major = eig.vectors.col(1);
     svg.ellipse(r.p_com.head<2>(), std::sqrt(chi2_95 * ev(1)), std::sqrt(chi2_95 * ev(0)),
                 std::atan2(major.y(), major.x()), {"#2ca02c", "#2ca02c", 1.0, 0.25});
     svg.circle_px(r.p_com.head<2>(), 3, {"#2ca02c", "#2ca02c", 1.0});
@@ -161,7 +162,7 @@ inline void plot_panel(io::SvgDocument& svg, double top, double h, double width,
 
 /// The paper's Fig. 4a for one episode: |f_e| and |tau_e| over time, measured and true, with
 /// the start (blue) and end (yellow) of every slide.
-inline io::SvgDocument error_plot(const pipeline::EpisodeResult& ep, const std::string& title) {
+inline io::SvgDocument error_plot(const sim::EpisodeResult& ep, const std::string& title) {
   io::SvgDocument svg(760, 480, Vector2(0, 0), Vector2(1, 1), 0);
   svg.text_px(Vector2(20, 22), title, 15);
   Series fm{{}, {}, "#1f77b4", "measured", 1.0, ""}, ft{{}, {}, "#000000", "true", 1.5, "4 2"};

@@ -273,7 +273,7 @@ void setup_estimate(CLI::App& app) {
   app.callback([args] { run_estimate(*args); });
 }
 
-const bool kRegistered = register_command(
+const bool kEstimateRegistered = register_command(
     {"estimate",
      "Estimate the load's COM from grasp wrenches, eq. (12)-(14), with change detection (JSON out)",
      setup_estimate});

@@ -6,12 +6,13 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include <wrench_balancing/pipeline/episode.hpp>
+#include <wrench_balancing/sim/episode.hpp>
 #include <wrench_balancing/scenario/scenario.hpp>
 
 #include "command_registry.hpp"
@@ -25,6 +26,8 @@ struct SeriesSpec {
   std::string name;
   double alpha = 0.0, beta = 0.0;
   int runs = 0;
+  /// With beta = 0, solve with beta = tie_break * alpha (optimization::with_torque_tie_break).
+  double tie_break = 0.0;
   // The paper's figures for the table (NaN: not reported).
   double paper_initial_force = std::nan(""), paper_final_force = std::nan("");
   double paper_initial_torque = std::nan(""), paper_final_torque = std::nan("");
@@ -37,7 +40,7 @@ struct SeriesResult {
   double mean_initial_force = 0, mean_final_force = 0, mean_initial_torque = 0,
          mean_final_torque = 0, mean_execution_time = 0, max_execution_time = 0,
          mean_plan_time_ms = 0;
-  std::vector<pipeline::EpisodeResult> episodes;
+  std::vector<sim::EpisodeResult> episodes;
 };
 
 // One run's scenario: the paper's tray and settings, random objects and initial grasps.
@@ -48,7 +51,8 @@ scenario::Scenario make_run(const SeriesSpec& spec, std::uint32_t seed) {
   s.balancing.weights.beta = spec.beta;
   s.balancing.weights.gamma = 1000.0;
   s.balancing.weights.d_min = 0.15;
-  s.balancing.regions.preset = "sides";  // the paper kept each grasp on its side of the tray
+  s.balancing.torque_tie_break = spec.tie_break;
+  s.balancing.regions.preset = scenario::RegionPreset::kSides;  // the paper kept each grasp on its side of the tray
   // The YuMi cannot reach the far (-y) long edge with the approach normal to it (docs/motion.md).
   s.balancing.regions.exclude_edges = {0};
   s.estimation.observation_noise = 0.1;  // the paper's filter noise
@@ -74,15 +78,15 @@ scenario::Scenario make_run(const SeriesSpec& spec, std::uint32_t seed) {
   return s;
 }
 
-SeriesResult run_series(const SeriesSpec& spec, std::uint32_t base_seed) {
+SeriesResult run_series(const SeriesSpec& spec, std::uint32_t base_seed, sim::Backend backend) {
   SeriesResult out;
   out.spec = spec;
-  pipeline::EpisodeOptions options;
+  sim::EpisodeOptions options;
   options.stop_when_done = true;
   int executed = 0;
   for (int run = 0; run < spec.runs; ++run) {
     const scenario::Scenario s = make_run(spec, base_seed + static_cast<std::uint32_t>(run));
-    pipeline::EpisodeResult ep = pipeline::run_episode(s, options);
+    sim::EpisodeResult ep = sim::run_episode(s, options, backend);
     ++out.runs;
     const bool ok = !ep.dropped && !ep.requests.empty() &&
                     ep.requests.back().report.outcome != pipeline::BalanceOutcome::kAborted;
@@ -170,17 +174,26 @@ struct ReproduceArguments {
   std::string out_dir = "reproduce_output";
   bool no_files = false;
   double runs_scale = 1.0;
+  std::string backend = "mock";
 };
 
 void run_reproduce(const ReproduceArguments& args) {
   if (!(args.runs_scale > 0.0 && args.runs_scale <= 10.0)) {
     throw UsageError("--runs-scale must be in (0, 10], got " + format_number(args.runs_scale));
   }
+  const std::optional<sim::Backend> backend = sim::parse_backend(args.backend);
+  if (!backend) throw UsageError("--backend = '" + args.backend + "': expected mock or mujoco");
+  if (!sim::backend_available(*backend)) {
+    throw UsageError("--backend " + args.backend + ": this build has no MuJoCo backend");
+  }
   auto runs = [&](int n) {
     return std::max(1, static_cast<int>(std::lround(n * args.runs_scale)));
   };
   std::vector<SeriesSpec> specs;
   SeriesSpec force{"force balancing", 10.0, 0.0, runs(15)};
+  // The force problem has a whole family of optima; the paper's successful force runs were
+  // those that also lowered the torque, so ties are broken toward a low torque (reported).
+  force.tie_break = 0.01;
   force.paper_initial_torque = 0.15, force.paper_final_torque = 0.025, force.paper_time = 45.0;
   SeriesSpec torque{"torque balancing", 0.0, 100.0, runs(20)};
   torque.paper_initial_force = 1.0, torque.paper_final_force = 2.0, torque.paper_time = 20.0;
@@ -188,7 +201,8 @@ void run_reproduce(const ReproduceArguments& args) {
   specs = {force, torque, both};
   std::vector<SeriesResult> results;
   for (std::size_t i = 0; i < specs.size(); ++i) {
-    results.push_back(run_series(specs[i], args.seed + 1000u * static_cast<std::uint32_t>(i)));
+    results.push_back(
+        run_series(specs[i], args.seed + 1000u * static_cast<std::uint32_t>(i), *backend));
   }
   std::vector<std::string> files;
   if (!args.no_files) {
@@ -210,8 +224,16 @@ void run_reproduce(const ReproduceArguments& args) {
     for (const auto& r : results) {
       Json j;
       j["series"] = r.spec.name;
+      j["backend"] = args.backend;
       j["alpha"] = r.spec.alpha;
       j["beta"] = r.spec.beta;
+      j["torque_tie_break"] = r.spec.tie_break;
+      // The weights Problem 1 was solved with.
+      optimization::BalancingWeights w;
+      w.alpha = r.spec.alpha;
+      w.beta = r.spec.beta;
+      w = optimization::with_torque_tie_break(w, r.spec.tie_break);
+      j["solved_weights"] = {{"alpha", w.alpha}, {"beta", w.beta}};
       j["runs"] = r.runs;
       j["failures"] = r.failures;
       j["balanced"] = r.balanced;
@@ -225,13 +247,13 @@ void run_reproduce(const ReproduceArguments& args) {
       j["mean_plan_time_ms"] = r.mean_plan_time_ms;
       Json outcomes = Json::object();
       for (const auto& ep : r.episodes) {
-        const std::string o = ep.outcome;
+        const std::string o(sim::to_string(ep.outcome));
         outcomes[o] = outcomes.contains(o) ? outcomes[o].get<int>() + 1 : 1;
       }
       j["outcomes"] = outcomes;
       Json reasons = Json::array();
       for (const auto& ep : r.episodes) {
-        if (ep.requests.empty() || ep.outcome == "balanced") continue;
+        if (ep.requests.empty() || ep.outcome == sim::EpisodeOutcome::kBalanced) continue;
         const auto& req = ep.requests.front();
         reasons.push_back(std::string(req.report.reason) +
                           (req.plan_message.empty() ? "" : ": " + req.plan_message));
@@ -284,6 +306,8 @@ void setup_reproduce(CLI::App& app) {
   app.add_option("--seed", args->seed, "base seed of the random initial conditions")
       ->capture_default_str();
   app.add_flag("--json", args->json, "print one JSON object per series");
+  app.add_option("--backend", args->backend, "simulated cell: mock (default) or mujoco")
+      ->capture_default_str();
   app.add_option("--out", args->out_dir, "folder for the pictures")->capture_default_str();
   app.add_flag("--no-files", args->no_files, "write no pictures");
   app.add_option("--runs-scale", args->runs_scale,
@@ -292,7 +316,7 @@ void setup_reproduce(CLI::App& app) {
   app.callback([args] { run_reproduce(*args); });
 }
 
-const bool kRegistered = register_command(
+const bool kReproduceRegistered = register_command(
     {"reproduce",
      "Run the paper's force- and torque-balancing series (and one with both weights) on the "
      "mock backend and compare with the paper's figures",

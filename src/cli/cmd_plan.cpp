@@ -20,7 +20,10 @@
 #include <wrench_balancing/optimization/balancing_solver.hpp>
 #include <wrench_balancing/planning/dmg.hpp>
 #include <wrench_balancing/planning/in_hand_planner.hpp>
+#include <wrench_balancing/backend/simulated_cell.hpp>
+#include <wrench_balancing/pipeline/standard_planner.hpp>
 #include <wrench_balancing/scenario/scenario.hpp>
+#include <wrench_balancing/sim/run_configuration.hpp>
 
 #include "command_registry.hpp"
 #include "json_util.hpp"
@@ -107,72 +110,41 @@ Vector2 point_option(const std::vector<double>& v, const std::string& flag) {
   return p;
 }
 
-/// The joint-space half of a plan: each arm's joints now, its timed slide, the execution plan.
-/// Not copyable: the execution plan's steps point into `motions`.
-struct PlanMotion {
-  PlanMotion() = default;
-  PlanMotion(const PlanMotion&) = delete;
-  PlanMotion& operator=(const PlanMotion&) = delete;
-
-  RigidTransform X_BT = RigidTransform::Identity();
-  std::array<motion::JointVector, 2> q_start{};
-  std::array<motion::ArmMotionResult, 2> motions{};
-  std::array<bool, 2> moves{false, false};  ///< the arm has a path of more than one contact
-  motion::ExecutionPlan execution;          ///< status kOk only when every motion succeeded
-  Status status = Status::kOk;              ///< of the first arm whose motion failed
-  std::string message;                      ///< why there is no execution plan
-  double time_ms = 0.0;
+/// The start of a plan: the scenario's initial grasps, and each arm's joints on them (IK nearest
+/// the middle of the joint ranges, as the simulated cells place the arms); an arm whose grasp
+/// has no IK solution has no joints and no motion.
+struct PlanStart {
+  std::array<planning::ContactWaypoint, 2> grasps{};
+  std::array<motion::JointVector, 2> q{};
+  std::array<bool, 2> reachable{false, false};
 };
 
-/// Plans the YuMi motions of an Algorithm 1 plan: the arms start on the initial grasps (IK
-/// nearest the middle of the joint ranges, as the mock cell places them), and move one at a time
-/// in plan.order, each from its own start joints (the other arm holds, so the two are
-/// independent).
-/// Fills `out` in place: its execution plan points into its own motions, so it must not move.
-void plan_motions(const scenario::Scenario& sc, const planning::InHandPlan& plan,
-                  const std::array<planning::ContactWaypoint, 2>& start, PlanMotion& out) {
-  const auto t0 = std::chrono::steady_clock::now();
-  out.X_BT = sc.robot.X_BT ? *sc.robot.X_BT : motion::default_tray_pose();
-  const motion::YumiModel yumi;
-  std::vector<const motion::ArmMotionResult*> order;
-  for (int n = 0; n < 2; ++n) {
-    const planning::Arm arm = plan.order[static_cast<std::size_t>(n)];
-    const auto i = static_cast<std::size_t>(arm);
-    const auto& chain = yumi.chain(arm);
-    const motion::JointVector seed = 0.5 * (chain.lower_limits() + chain.upper_limits());
-    const motion::GraspIkResult g =
-        motion::solve_grasp_ik(yumi, arm, start[i], out.X_BT, sc.tray.thickness, seed);
-    motion::ArmMotionResult& m = out.motions[i];
-    m.arm = arm;
-    if (g.status != Status::kOk) {
-      m.status = g.status;
-      m.message = "the initial grasp is not reachable at this tray pose (no IK solution)";
-      continue;
-    }
-    out.q_start[i] = g.q;
-    out.moves[i] = plan.contact_paths[i].size() >= 2;
-    if (!out.moves[i]) {  // this arm stays where it is
-      m.status = Status::kOk;
-      continue;
-    }
-    m = motion::plan_sliding_motion(yumi, arm, plan.contact_paths[i], out.X_BT, sc.tray.thickness,
-                                    g.q);
-    if (m.status == Status::kOk) order.push_back(&m);
+PlanStart plan_start(const scenario::Scenario& sc, const sim::RunConfiguration& config) {
+  if (!sc.grasps.initial) {
+    throw UsageError(sc.source + ": grasps.initial is required by `plan` (the current grasps)");
   }
+  PlanStart start;
+  const motion::YumiModel yumi(config.cell.yumi);
   for (std::size_t i = 0; i < 2; ++i) {
-    if (out.motions[i].status != Status::kOk && out.message.empty()) {
-      out.status = out.motions[i].status;
-      out.message = "arm " + std::to_string(i + 1) + ": " + out.motions[i].message;
-    }
+    start.grasps[i] = {(*sc.grasps.initial)[i].p, (*sc.grasps.initial)[i].theta};
+    const motion::GraspIkResult ik =
+        backend::joints_at_grasp(yumi, static_cast<planning::Arm>(i), start.grasps[i],
+                                 config.cell.X_BT, sc.tray.thickness);
+    start.reachable[i] = ik.status == Status::kOk;
+    start.q[i] = ik.q;
   }
-  if (out.message.empty()) out.execution = motion::build_execution_plan(order, sc.gripper);
-  out.time_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return start;
 }
 
-Json arm_motion_json(const PlanMotion& pm, std::size_t i) {
-  const motion::ArmMotionResult& m = pm.motions[i];
+Json arm_motion_json(const pipeline::BalancePlan& plan, const PlanStart& start, std::size_t i) {
+  const motion::ArmMotionResult& m = plan.motions[i];
   Json j;
+  if (!start.reachable[i]) {
+    j["status"] = std::string(to_string(Status::kNoSolution));
+    j["message"] = "the initial grasp is not reachable at this tray pose (no IK solution)";
+    return j;
+  }
+  const bool moves = plan.paths[i].size() >= 2;
   j["status"] = std::string(to_string(m.status));
   if (m.status != Status::kOk) {
     j["message"] = m.message;
@@ -181,9 +153,9 @@ Json arm_motion_json(const PlanMotion& pm, std::size_t i) {
     }
     return j;
   }
-  j["moves"] = pm.moves[i];
-  j["q_start"] = to_json_array(pm.q_start[i]);
-  if (!pm.moves[i]) return j;
+  j["moves"] = moves;
+  j["q_start"] = to_json_array(start.q[i]);
+  if (!moves) return j;
   j["flip"] = m.flip == motion::GraspFlip::kUp ? "up" : "down";
   j["duration_s"] = m.duration;
   j["sliding_length_m"] = m.sliding_length;
@@ -208,7 +180,8 @@ Json arm_motion_json(const PlanMotion& pm, std::size_t i) {
 /// The whole move as a 2-arm joint reference stream: one row every `period` seconds from 0 to
 /// the execution plan's end (plus the final instant). Before its follow step an arm is at its
 /// start joints, after it at the trajectory's end; grip forces are the commanded targets.
-void write_trajectory_csv(const std::string& file_name, const PlanMotion& pm, double period) {
+void write_trajectory_csv(const std::string& file_name, const pipeline::BalancePlan& bp,
+                          const PlanStart& start, double period) {
   std::ofstream file(file_name);
   if (!file) throw UsageError("--trajectory-csv: cannot write '" + file_name + "'");
   file << "t_s,moving_arm,grip_force_1_n,grip_force_2_n";
@@ -221,7 +194,7 @@ void write_trajectory_csv(const std::string& file_name, const PlanMotion& pm, do
   }
   file << ",sliding_speed_m_s\n";
   file.precision(9);
-  const motion::ExecutionPlan& plan = pm.execution;
+  const motion::ExecutionPlan& plan = bp.execution;
   const auto n = static_cast<std::size_t>(std::floor(plan.duration / period));
   for (std::size_t k = 0; k <= n + 1; ++k) {
     const double t = k <= n ? static_cast<double>(k) * period : plan.duration;
@@ -231,7 +204,7 @@ void write_trajectory_csv(const std::string& file_name, const PlanMotion& pm, do
     std::array<motion::JointState, 2> state;
     double sliding_speed = 0.0;
     for (std::size_t i = 0; i < 2; ++i) {
-      state[i].q = pm.q_start[i];
+      state[i].q = start.q[i];
       for (const motion::ExecutionStep& s : plan.steps) {
         if (static_cast<std::size_t>(s.arm) != i || t < s.start_time) continue;
         if (s.kind == motion::StepKind::kSetGripForce) {
@@ -261,139 +234,44 @@ void write_trajectory_csv(const std::string& file_name, const PlanMotion& pm, do
   if (!file) throw UsageError("--trajectory-csv: writing '" + file_name + "' failed");
 }
 
-void run_plan(const PlanArguments& args) {
-  scenario::Scenario sc;
-  try {
-    sc = scenario::load_scenario_file(args.scenario);
-  } catch (const std::runtime_error& e) {
-    throw UsageError(e.what());
+/// The scenario's planner configuration with the command line's overrides.
+pipeline::StandardPlannerConfig planner_config(const sim::RunConfiguration& config,
+                                               const PlanArguments& args) {
+  pipeline::StandardPlannerConfig p = config.planner;
+  if (!args.ordering.empty()) {
+    p.in_hand.mode =
+        args.ordering == "paper" ? planning::OrderingMode::kPaper : planning::OrderingMode::kLoadAware;
   }
-  // DMG.
-  planning::DmgOptions dmg_options;
-  dmg_options.resolution = sc.planning.resolution;
-  if (!(sc.planning.angle_resolution > 0.0)) {
-    throw UsageError("planning.angle_resolution = " + format_number(sc.planning.angle_resolution) +
-                     ": must be > 0");
-  }
-  dmg_options.angle_samples =
-      static_cast<std::size_t>(std::lround(kTwoPi / sc.planning.angle_resolution));
-  const auto t0 = std::chrono::steady_clock::now();
-  const planning::Dmg dmg = planning::Dmg::build(sc.tray, sc.gripper, dmg_options);
-  const auto t1 = std::chrono::steady_clock::now();
-
-  // Planner options from the scenario and the command line.
-  planning::PlannerOptions options;
-  const std::string ordering = args.ordering.empty() ? sc.planning.ordering : args.ordering;
-  if (ordering == "paper") {
-    options.mode = planning::OrderingMode::kPaper;
-  } else if (ordering == "load_aware") {
-    options.mode = planning::OrderingMode::kLoadAware;
-  } else {
-    throw UsageError("planning.ordering = '" + ordering + "': expected 'paper' or 'load_aware'");
-  }
-  options.measure =
+  p.in_hand.measure =
       args.measure == "cost" ? planning::PathMeasure::kCost : planning::PathMeasure::kNodeCount;
-  options.path.policy = sc.planning.strict_obstacles ? planning::ObstaclePolicy::kRemove
-                                                     : planning::ObstaclePolicy::kPenalize;
-  options.path.penalty_factor = sc.planning.obstacle_cost;
-  options.gripper_clearance = args.clearance;
-  const double payload_force = sc.robot.payload * kStandardGravity;
-  options.limits.max_force = {payload_force, payload_force};
-  options.limits.carried_force = {args.carried_force, args.carried_force};
+  p.in_hand.gripper_clearance = args.clearance;
+  p.in_hand.limits.carried_force = {args.carried_force, args.carried_force};
+  return p;
+}
 
-  // The problem: initial grasps, targets, objects, load.
-  planning::InHandProblem problem;
-  if (sc.grasps.initial) {
-    for (std::size_t i = 0; i < 2; ++i) {
-      problem.start[i] = {(*sc.grasps.initial)[i].p, (*sc.grasps.initial)[i].theta};
+Json grippers_json(const pipeline::StandardPlanner& planner, const pipeline::BalancePlan& plan) {
+  const planning::InHandPlan& in_hand = planner.last_in_hand();
+  const planning::InHandProblem& problem = planner.last_in_hand_problem();
+  Json grippers = Json::array();
+  for (std::size_t i = 0; i < 2; ++i) {
+    Json g;
+    g["arm"] = i + 1;
+    g["start"] = {{"p", point_json(problem.start[i].p)}, {"theta", in_hand.starts[i].theta}};
+    g["goal"] = {{"p", point_json(in_hand.contact_paths[i].back().p_T)},
+                 {"theta", in_hand.goals[i].theta},
+                 {"node", in_hand.goals[i].node}};
+    g["path"] = path_json(in_hand.paths[i], in_hand.contact_paths[i]);
+    if (planner.config().in_hand.mode == planning::OrderingMode::kLoadAware) {
+      g["peak_load"] = plan.peak_force[i];
+      g["peak_torque"] = plan.peak_torque[i];
+      g["load_limit"] = planner.config().in_hand.limits.max_force[i];
     }
-  } else {
-    throw UsageError(sc.source + ": grasps.initial is required by `plan` (the current grasps)");
+    grippers.push_back(std::move(g));
   }
-  const model::TrayLoad load = sc.resolved_load();
-  problem.p_com = load.p_com;
-  problem.f_com = load.f_com;
-  std::string target_source;
-  if (!args.target1.empty() || !args.target2.empty()) {
-    if (args.target1.empty() || args.target2.empty()) {
-      throw UsageError("give both --target1 and --target2 (or neither)");
-    }
-    problem.targets = {point_option(args.target1, "--target1"),
-                       point_option(args.target2, "--target2")};
-    target_source = "command line";
-  } else {
-    const optimization::BalancingResult r =
-        optimization::solve_global(sc.balancing_problem(), sc.multistart_options());
-    // Whatever the status the answer is feasible; only a solver failure leaves no usable pair.
-    if (r.status == optimization::OptimizationStatus::kSolverFailure) {
-      throw UsageError("the optimiser found no target grasps: " +
-                       std::string(optimization::to_string(r.status)));
-    }
-    problem.targets = {r.p1, r.p2};
-    target_source = "optimizer (" + std::string(optimization::to_string(r.status)) + ")";
-  }
-  planning::ObstacleSet objects;
-  objects.add_objects(sc.objects);
-  problem.objects = &objects;
+  return grippers;
+}
 
-  planning::InHandWorkspace ws;
-  const auto t2 = std::chrono::steady_clock::now();
-  const planning::InHandPlan plan = planning::find_in_hand_paths(dmg, problem, options, ws);
-  const auto t3 = std::chrono::steady_clock::now();
-
-  Json out;
-  out["status"] = std::string(to_string(plan.status));
-  if (plan.status != Status::kOk) out["message"] = plan.message;
-  out["ordering"] = ordering;
-  out["measure"] = options.measure == planning::PathMeasure::kCost ? "cost" : "size";
-  out["targets"] = {{"source", target_source},
-                    {"p1_star", point_json(problem.targets[0])},
-                    {"p2_star", point_json(problem.targets[1])}};
-  if (plan.status == Status::kOk) {
-    out["order"] = Json::array({plan.order[0] == planning::Arm::kFirst ? 1 : 2,
-                                plan.order[1] == planning::Arm::kFirst ? 1 : 2});
-    out["swapped_targets"] = plan.swapped_targets;
-    Json grippers = Json::array();
-    for (std::size_t i = 0; i < 2; ++i) {
-      Json g;
-      g["arm"] = i + 1;
-      g["start"] = {{"p", point_json(problem.start[i].p)}, {"theta", plan.starts[i].theta}};
-      g["goal"] = {{"p", point_json(plan.contact_paths[i].back().p_T)},
-                   {"theta", plan.goals[i].theta},
-                   {"node", plan.goals[i].node}};
-      g["path"] = path_json(plan.paths[i], plan.contact_paths[i]);
-      if (options.mode == planning::OrderingMode::kLoadAware) {
-        g["peak_load"] = plan.peak_force[i];
-        g["peak_torque"] = plan.peak_torque[i];
-        g["load_limit"] = options.limits.max_force[i];
-      }
-      grippers.push_back(std::move(g));
-    }
-    out["grippers"] = std::move(grippers);
-  }
-  // Joint trajectories (issue 6): each arm's slide on the YuMi, then the execution plan.
-  std::optional<PlanMotion> motions;
-  if (plan.status == Status::kOk && !args.no_motion) {
-    const std::array<planning::ContactWaypoint, 2> start{
-        planning::ContactWaypoint{problem.start[0].p, problem.start[0].theta},
-        planning::ContactWaypoint{problem.start[1].p, problem.start[1].theta}};
-    plan_motions(sc, plan, start, motions.emplace());
-    for (std::size_t i = 0; i < 2; ++i) {
-      out["grippers"][i]["motion"] = arm_motion_json(*motions, i);
-    }
-    Json m;
-    m["status"] = std::string(to_string(motions->status));
-    if (!motions->message.empty()) m["message"] = motions->message;
-    m["tray_pose"] = {{"source", sc.robot.X_BT ? "scenario" : "default"},
-                      {"xyz", to_json_array(Vector3(motions->X_BT.translation()))}};
-    if (motions->message.empty()) {
-      m["execution_time_s"] = motions->execution.duration;
-      m["steps"] = motions->execution.steps.size();
-      m["one_arm_holds_throughout"] = motion::verify_one_arm_holds(motions->execution).ok;
-    }
-    m["time_ms"] = motions->time_ms;
-    out["motion"] = std::move(m);
-  }
+Json candidates_json(const planning::InHandPlan& plan) {
   Json candidates = Json::array();
   for (const planning::InHandCandidate& c : plan.candidates) {
     Json legs = Json::array();
@@ -417,43 +295,158 @@ void run_plan(const PlanArguments& args) {
     }
     candidates.push_back(std::move(j));
   }
-  out["candidates"] = std::move(candidates);
-  out["chosen"] = plan.chosen;
+  return candidates;
+}
+
+Json motion_json(const scenario::Scenario& sc, const sim::RunConfiguration& config,
+                 const pipeline::BalancePlan& plan, const PlanStart& start) {
+  Json m;
+  std::string message;
+  Status status = Status::kOk;
+  for (std::size_t i = 0; i < 2 && message.empty(); ++i) {
+    if (!start.reachable[i]) {
+      status = Status::kNoSolution;
+      message = "arm " + std::to_string(i + 1) +
+                ": the initial grasp is not reachable at this tray pose (no IK solution)";
+    }
+  }
+  if (message.empty() && plan.status != Status::kOk) {
+    status = plan.status;
+    message = plan.message;
+  }
+  m["status"] = std::string(to_string(status));
+  if (!message.empty()) m["message"] = message;
+  m["tray_pose"] = {{"source", sc.robot.X_BT ? "scenario" : "default"},
+                    {"xyz", to_json_array(Vector3(config.cell.X_BT.translation()))}};
+  if (message.empty()) {
+    m["execution_time_s"] = plan.execution.duration;
+    m["steps"] = plan.execution.steps.size();
+    m["one_arm_holds_throughout"] = motion::verify_one_arm_holds(plan.execution).ok;
+  }
+  m["time_ms"] = plan.motion_ms;
+  return m;
+}
+
+void write_outputs(const PlanArguments& args, const scenario::Scenario& sc,
+                   const pipeline::StandardPlanner& planner, const pipeline::BalancePlan* plan,
+                   const PlanStart& start) {
+  const planning::InHandPlan& in_hand = planner.last_in_hand();
+  if (!args.trajectory_csv.empty()) {
+    std::string why;
+    if (in_hand.status != Status::kOk) {
+      why = "no plan: " + in_hand.message;
+    } else if (args.no_motion) {
+      why = "--no-motion was given";
+    } else if (plan->status != Status::kOk || !start.reachable[0] || !start.reachable[1]) {
+      why = plan->status != Status::kOk ? plan->message : "an initial grasp is not reachable";
+    }
+    if (!why.empty()) throw UsageError("--trajectory-csv: no trajectory to write (" + why + ")");
+    write_trajectory_csv(args.trajectory_csv, *plan, start, args.sample_period);
+  }
+  if (!args.export_dmg.empty()) {
+    std::ofstream file(args.export_dmg);
+    if (!file) throw UsageError("--export-dmg: cannot write '" + args.export_dmg + "'");
+    file << dmg_json(planner.dmg()).dump(1) << "\n";
+  }
+  if (!args.svg.empty()) {
+    io::DmgSvgOptions svg_options;
+    svg_options.title = (sc.name.empty() ? std::string("plan") : sc.name) + ": " +
+                        std::string(to_string(in_hand.status));
+    try {
+      io::render_dmg_svg(planner.dmg(), &sc.objects, &planner.last_in_hand_problem(), &in_hand,
+                         svg_options)
+          .save(args.svg);
+    } catch (const std::runtime_error& e) {
+      throw UsageError(std::string("--svg: ") + e.what());
+    }
+  }
+}
+
+void run_plan(const PlanArguments& args) {
+  scenario::Scenario sc;
+  try {
+    sc = scenario::load_scenario_file(args.scenario);
+  } catch (const std::runtime_error& e) {
+    throw UsageError(e.what());
+  }
+  const sim::RunConfiguration config = sim::configure(sc);
+  const PlanStart start = plan_start(sc, config);
+
+  const auto t0 = std::chrono::steady_clock::now();
+  pipeline::StandardPlanner planner(planner_config(config, args));
+  const auto t1 = std::chrono::steady_clock::now();
+
+  // The request: the scenario's load and grasps, the arms' joints on them, and either the
+  // optimiser's targets (Problem 1) or the command line's.
+  pipeline::PlanRequest request;
+  const model::TrayLoad load = sc.resolved_load();
+  request.p_com = load.p_com;
+  request.f_com = load.f_com;
+  request.grasps = start.grasps;
+  request.q = start.q;
+  request.X_BT = config.cell.X_BT;
+  request.plan_motion = !args.no_motion && start.reachable[0] && start.reachable[1];
+  std::string target_source = "optimizer";
+  if (!args.target1.empty() || !args.target2.empty()) {
+    if (args.target1.empty() || args.target2.empty()) {
+      throw UsageError("give both --target1 and --target2 (or neither)");
+    }
+    request.targets = std::array<Vector2, 2>{point_option(args.target1, "--target1"),
+                                             point_option(args.target2, "--target2")};
+    target_source = "command line";
+  }
+  const std::unique_ptr<pipeline::BalancePlan> plan = planner.plan(request);
+  const planning::InHandPlan& in_hand = planner.last_in_hand();
+  const planning::InHandProblem& problem = planner.last_in_hand_problem();
+  if (!request.targets) {
+    const optimization::BalancingResult& r = planner.last_optimization();
+    if (r.status == optimization::OptimizationStatus::kSolverFailure) {
+      throw UsageError("the optimiser found no target grasps: " +
+                       std::string(optimization::to_string(r.status)));
+    }
+    target_source += " (" + std::string(optimization::to_string(r.status)) + ")";
+  }
+
+  Json out;
+  out["status"] = std::string(to_string(in_hand.status));
+  if (in_hand.status != Status::kOk) out["message"] = in_hand.message;
+  out["ordering"] = planner.config().in_hand.mode == planning::OrderingMode::kPaper ? "paper"
+                                                                                    : "load_aware";
+  out["measure"] = planner.config().in_hand.measure == planning::PathMeasure::kCost ? "cost" : "size";
+  const optimization::BalancingWeights w = planner.solved_weights();
+  out["weights"] = {{"alpha", w.alpha},
+                    {"beta", w.beta},
+                    {"gamma", w.gamma},
+                    {"d_min", w.d_min},
+                    {"torque_tie_break", planner.config().torque_tie_break}};
+  out["arm_load_limit_n"] = config.cell.payload[0].max_force;
+  out["targets"] = {{"source", target_source},
+                    {"p1_star", point_json(problem.targets[0])},
+                    {"p2_star", point_json(problem.targets[1])}};
+  if (in_hand.status == Status::kOk) {
+    out["order"] = Json::array({in_hand.order[0] == planning::Arm::kFirst ? 1 : 2,
+                                in_hand.order[1] == planning::Arm::kFirst ? 1 : 2});
+    out["swapped_targets"] = in_hand.swapped_targets;
+    out["grippers"] = grippers_json(planner, *plan);
+    // Joint trajectories: each arm's slide on the YuMi, then the execution plan.
+    if (!args.no_motion) {
+      for (std::size_t i = 0; i < 2; ++i) {
+        out["grippers"][i]["motion"] = arm_motion_json(*plan, start, i);
+      }
+      out["motion"] = motion_json(sc, config, *plan, start);
+    }
+  }
+  out["candidates"] = candidates_json(in_hand);
+  out["chosen"] = in_hand.chosen;
+  const planning::Dmg& dmg = planner.dmg();
   out["dmg"] = {{"nodes", dmg.num_nodes()},
                 {"edges", dmg.num_edges()},
                 {"components", dmg.num_components()},
                 {"resolution", dmg.options().resolution},
                 {"angle_samples", dmg.options().angle_samples}};
   out["time_ms"] = {{"dmg_build", std::chrono::duration<double, std::milli>(t1 - t0).count()},
-                    {"algorithm_1", std::chrono::duration<double, std::milli>(t3 - t2).count()}};
-
-  if (!args.trajectory_csv.empty()) {
-    if (!motions) {
-      throw UsageError("--trajectory-csv: no trajectory to write (" +
-                       std::string(plan.status != Status::kOk ? "no plan: " + plan.message
-                                                              : "--no-motion was given") +
-                       ")");
-    }
-    if (!motions->message.empty()) {
-      throw UsageError("--trajectory-csv: no trajectory to write (" + motions->message + ")");
-    }
-    write_trajectory_csv(args.trajectory_csv, *motions, args.sample_period);
-  }
-  if (!args.export_dmg.empty()) {
-    std::ofstream file(args.export_dmg);
-    if (!file) throw UsageError("--export-dmg: cannot write '" + args.export_dmg + "'");
-    file << dmg_json(dmg).dump(1) << "\n";
-  }
-  if (!args.svg.empty()) {
-    io::DmgSvgOptions svg_options;
-    svg_options.title = (sc.name.empty() ? std::string("plan") : sc.name) + ": " +
-                        std::string(to_string(plan.status));
-    try {
-      io::render_dmg_svg(dmg, &sc.objects, &problem, &plan, svg_options).save(args.svg);
-    } catch (const std::runtime_error& e) {
-      throw UsageError(std::string("--svg: ") + e.what());
-    }
-  }
+                    {"algorithm_1", plan->dmg_ms}};
+  write_outputs(args, sc, planner, plan.get(), start);
   print_json(std::cout, out);
 }
 
@@ -491,7 +484,7 @@ void setup_plan(CLI::App& app) {
   app.callback([args] { run_plan(*args); });
 }
 
-const bool kRegistered = register_command(
+const bool kPlanRegistered = register_command(
     {"plan",
      "Plan each gripper's sliding path and the arm order with the DMG and Algorithm 1 (JSON out)",
      setup_plan});

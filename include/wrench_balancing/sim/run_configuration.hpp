@@ -1,0 +1,63 @@
+#pragma once
+/// @file
+/// The one mapping from a scenario file to every configuration a run needs: the simulated cell,
+/// the StandardPlanner and the Balancer. `plan`, `simulate`, `reproduce`, the episode runner and
+/// the tests all go through configure(), so one file means one set of limits and options.
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string_view>
+
+#include <wrench_balancing/backend/simulated_cell.hpp>
+#include <wrench_balancing/pipeline/balancer.hpp>
+#include <wrench_balancing/pipeline/standard_planner.hpp>
+#include <wrench_balancing/scenario/scenario.hpp>
+
+namespace wrench_balancing::sim {
+
+/// Which simulated cell runs an episode.
+enum class Backend : std::uint8_t {
+  kMock = 0,  ///< the quasi-static mock (mock/mock_cell.hpp): fast, statics by a compliance model
+  kMujoco,    ///< the MuJoCo physics cell (mujoco/mujoco_cell.hpp), when this build has it
+};
+
+constexpr std::string_view to_string(Backend b) noexcept {
+  switch (b) {
+    case Backend::kMock:
+      return "mock";
+    case Backend::kMujoco:
+      return "mujoco";
+  }
+  return "unknown";
+}
+
+/// "mock" or "mujoco"; nullopt for anything else.
+std::optional<Backend> parse_backend(std::string_view name) noexcept;
+
+/// True when this build can run `backend` (MuJoCo is an optional component).
+bool backend_available(Backend backend) noexcept;
+
+/// Everything a scenario configures.
+struct RunConfiguration {
+  backend::SimCellConfig cell;
+  pipeline::StandardPlannerConfig planner;
+  pipeline::BalancerOptions balancer;
+  double duration = 10.0;  ///< simulated time of an episode [s]
+};
+
+/// Builds the cell, planner and Balancer configurations of a scenario. The arm load limits are
+/// the same everywhere: (robot.payload - gripper.mass) * g for the force (the payload counts the
+/// gripper), and the torque limit of model::ArmLoadLimits.
+/// Throws std::invalid_argument for values the scenario reader could not rule out alone.
+RunConfiguration configure(const scenario::Scenario& s);
+
+/// The arm load limits a scenario implies (see configure()).
+model::ArmLoadLimits arm_load_limits(const scenario::Scenario& s);
+
+/// A simulated cell of the chosen backend. Throws std::invalid_argument for an invalid
+/// configuration or a backend this build does not have (the message says how to get it).
+std::unique_ptr<backend::SimulatedCell> make_cell(Backend backend,
+                                                  const backend::SimCellConfig& config);
+
+}  // namespace wrench_balancing::sim

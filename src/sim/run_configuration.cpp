@@ -1,0 +1,141 @@
+#include <wrench_balancing/sim/run_configuration.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include <wrench_balancing/core/angles.hpp>
+#include <wrench_balancing/mock/mock_cell.hpp>
+#if WRENCH_BALANCING_HAVE_MUJOCO
+#include <wrench_balancing/mujoco/mujoco_cell.hpp>
+#endif
+
+namespace wrench_balancing::sim {
+namespace {
+
+constexpr std::size_t k(int i) { return static_cast<std::size_t>(i); }
+
+backend::SimCellConfig cell_config_from(const scenario::Scenario& s,
+                                        const model::ArmLoadLimits& limits) {
+  backend::SimCellConfig c = backend::SimCellConfig::paper_cell();
+  c.tray = s.tray;
+  c.gripper = s.gripper;
+  c.objects = s.objects;
+  if (s.robot.X_BT) c.X_BT = *s.robot.X_BT;
+  if (s.grasps.initial) {
+    for (int i = 0; i < 2; ++i) {
+      c.initial_grasps[k(i)] = {(*s.grasps.initial)[k(i)].p, (*s.grasps.initial)[k(i)].theta};
+    }
+  }
+  for (const auto& e : s.simulation.events) {
+    backend::ObjectEvent event;
+    event.t = e.t;
+    if (e.add) {
+      event.add = true;
+      event.object = *e.add;
+    } else if (e.remove) {
+      event.add = false;
+      event.name = *e.remove;
+    }
+    c.events.push_back(event);
+  }
+  c.force_noise = s.simulation.force_noise;
+  c.torque_noise = s.simulation.torque_noise;
+  c.seed = s.simulation.seed;
+  c.payload = {limits, limits};
+  for (auto& tool : c.tools) tool.mass = s.gripper.mass;
+  return c;
+}
+
+pipeline::StandardPlannerConfig planner_config_from(const scenario::Scenario& s,
+                                                    const model::ArmLoadLimits& limits) {
+  pipeline::StandardPlannerConfig p;
+  p.tray = s.tray;
+  p.gripper = s.gripper;
+  p.weights = s.balancing.weights;
+  p.torque_tie_break = s.balancing.torque_tie_break;
+  p.regions = s.grasp_regions();
+  p.regions_set = true;
+  p.multistart = s.balancing.multistart;
+  p.dmg = s.dmg_options();
+  p.in_hand.path.policy = s.planning.strict_obstacles ? planning::ObstaclePolicy::kRemove
+                                                      : planning::ObstaclePolicy::kPenalize;
+  p.in_hand.path.penalty_factor = s.planning.obstacle_cost;
+  p.in_hand.mode = s.planning.ordering;
+  p.in_hand.limits.max_force = {limits.max_force, limits.max_force};
+  p.in_hand.limits.max_torque = {limits.max_torque, limits.max_torque};
+  return p;
+}
+
+pipeline::BalancerOptions balancer_options_from(const scenario::Scenario& s,
+                                                const backend::SimCellConfig& cell,
+                                                const model::ArmLoadLimits& limits) {
+  pipeline::BalancerOptions o;
+  o.tools = cell.tools;
+  o.yumi = cell.yumi;
+  o.tray_thickness = s.tray.thickness;
+  o.estimator.filter.observation_covariance = s.estimation.observation_noise * Matrix3::Identity();
+  o.estimator.filter.process_noise = s.estimation.process_noise * Matrix2::Identity();
+  o.safety.arms = {limits, limits};
+  // The Balancer judges a move by the errors the user balances for.
+  o.force_weight = s.balancing.weights.alpha > 0.0 ? 1.0 : 0.0;
+  o.torque_weight = s.balancing.weights.beta > 0.0 ? 10.0 : 0.0;
+  return o;
+}
+
+}  // namespace
+
+std::optional<Backend> parse_backend(std::string_view name) noexcept {
+  if (name == "mock") return Backend::kMock;
+  if (name == "mujoco") return Backend::kMujoco;
+  return std::nullopt;
+}
+
+bool backend_available(Backend backend) noexcept {
+  switch (backend) {
+    case Backend::kMock:
+      return true;
+    case Backend::kMujoco:
+      return WRENCH_BALANCING_HAVE_MUJOCO != 0;
+  }
+  return false;
+}
+
+model::ArmLoadLimits arm_load_limits(const scenario::Scenario& s) {
+  model::ArmLoadLimits limits;
+  limits.max_force = (s.robot.payload - s.gripper.mass) * kStandardGravity;
+  if (!(limits.max_force > 0.0)) {
+    throw_invalid_argument(s.source, "robot.payload_kg", s.robot.payload,
+                           "must exceed the gripper's mass (" + std::to_string(s.gripper.mass) +
+                               " kg): the payload counts the gripper");
+  }
+  return limits;
+}
+
+RunConfiguration configure(const scenario::Scenario& s) {
+  const model::ArmLoadLimits limits = arm_load_limits(s);
+  RunConfiguration r;
+  r.cell = cell_config_from(s, limits);
+  r.planner = planner_config_from(s, limits);
+  r.balancer = balancer_options_from(s, r.cell, limits);
+  r.duration = s.simulation.duration;
+  return r;
+}
+
+std::unique_ptr<backend::SimulatedCell> make_cell(Backend backend,
+                                                  const backend::SimCellConfig& config) {
+  switch (backend) {
+    case Backend::kMock:
+      return std::make_unique<mock::MockCell>(config);
+    case Backend::kMujoco:
+#if WRENCH_BALANCING_HAVE_MUJOCO
+      return std::make_unique<mujoco::MujocoCell>(config);
+#else
+      throw_invalid_argument("make_cell", "backend", "mujoco",
+                             "this build has no MuJoCo backend: install libmujoco-dev and "
+                             "libqhull-dev and configure with WRENCH_BALANCING_WITH_MUJOCO=ON");
+#endif
+  }
+  throw_invalid_argument("make_cell", "backend", static_cast<int>(backend), "unknown backend");
+}
+
+}  // namespace wrench_balancing::sim

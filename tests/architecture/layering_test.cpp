@@ -1,0 +1,182 @@
+// The layer rules of docs/architecture.md, checked from the #include lines of every header and
+// source of the library: a file of layer L may include headers of the layers L lists, and public
+// headers never include a heavy third-party header (those stay inside src/).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kRoot = WRENCH_BALANCING_SOURCE_DIR;
+
+// Layer -> the layers its files may include (itself included). Keep in step with the table in
+// docs/architecture.md.
+const std::map<std::string, std::set<std::string>>& allowed_includes() {
+  static const std::map<std::string, std::set<std::string>> table = [] {
+    std::map<std::string, std::set<std::string>> t;
+    const std::set<std::string> math_base{"core", "model"};
+    t["core"] = {"core"};
+    t["model"] = math_base;
+    t["estimation"] = {"core", "model", "estimation"};
+    t["optimization"] = {"core", "model", "optimization"};
+    t["planning"] = {"core", "model", "planning"};
+    t["motion"] = {"core", "model", "planning", "motion"};
+    t["io"] = {"core", "model", "planning", "io"};
+    t["robot"] = {"core", "robot"};
+    t["urdf"] = {"core", "model", "planning", "motion", "robot", "urdf"};
+    t["pipeline"] = {"core",   "model", "estimation", "optimization",
+                     "planning", "motion", "robot", "pipeline"};
+    const std::set<std::string> backend_base{"core",   "model", "estimation", "planning",
+                                             "motion", "robot", "backend"};
+    t["backend"] = backend_base;
+    t["mock"] = backend_base;
+    t["mock"].insert("mock");
+    t["mujoco"] = backend_base;
+    t["mujoco"].insert("mujoco");
+    t["yumi"] = {"core", "model", "estimation", "planning", "motion", "robot", "yumi"};
+    t["scenario"] = {"core", "model", "optimization", "planning", "scenario"};
+    t["sim"] = {"core",   "model", "estimation", "optimization", "planning", "motion", "io",
+                "robot", "urdf", "pipeline", "backend", "mock", "mujoco", "scenario", "sim"};
+    return t;
+  }();
+  return table;
+}
+
+// Third-party headers that must not appear in a public header (they would leak a dependency to
+// every consumer): each lives behind a pimpl or in a .cpp.
+const std::vector<std::string> kPrivateDependencies = {
+    "nlopt", "yaml-cpp/", "mujoco/", "google/protobuf", "curl/", "urdf", "kdl/", "httplib",
+    "nlohmann/", "CLI/"};
+
+struct Include {
+  std::string file;  // relative to the repository
+  int line = 0;
+  std::string target;  // what is included, e.g. "wrench_balancing/pipeline/balancer.hpp"
+};
+
+std::vector<Include> includes_of(const fs::path& file) {
+  static const std::regex include_line(R"(^\s*#\s*include\s*[<"]([^>"]+)[>"])");
+  std::vector<Include> out;
+  std::ifstream in(file);
+  std::string text;
+  int n = 0;
+  while (std::getline(in, text)) {
+    ++n;
+    std::smatch m;
+    if (std::regex_search(text, m, include_line)) {
+      out.push_back({fs::relative(file, kRoot).string(), n, m[1].str()});
+    }
+  }
+  return out;
+}
+
+// The layer of a file under include/wrench_balancing/<layer>/ or src/<layer>/; "" for files
+// outside the layered folders (the umbrella header, the command-line tool).
+std::string layer_of(const fs::path& file) {
+  const fs::path rel = fs::relative(file, kRoot);
+  auto it = rel.begin();
+  if (it == rel.end()) return "";
+  const std::string top = (it++)->string();
+  if (top == "include") {
+    if (it == rel.end() || (it++)->string() != "wrench_balancing" || it == rel.end()) return "";
+    const fs::path next = *it;
+    return std::next(it) == rel.end() ? "" : next.string();  // a file directly in the folder
+  }
+  if (top == "src" && it != rel.end() && std::next(it) != rel.end()) return it->string();
+  return "";
+}
+
+// The layer a wrench_balancing include points to; "" when it is not one of ours.
+std::string included_layer(const std::string& target) {
+  static const std::regex ours(R"(^wrench_balancing/([a-z_]+)/)");
+  std::smatch m;
+  return std::regex_search(target, m, ours) ? m[1].str() : "";
+}
+
+std::vector<fs::path> library_files() {
+  std::vector<fs::path> files;
+  for (const char* dir : {"include/wrench_balancing", "src"}) {
+    for (const auto& e : fs::recursive_directory_iterator(kRoot / dir)) {
+      const std::string ext = e.path().extension().string();
+      if (e.is_regular_file() && (ext == ".hpp" || ext == ".cpp" || ext == ".h")) {
+        files.push_back(e.path());
+      }
+    }
+  }
+  return files;
+}
+
+TEST(Layering, EveryLibraryFileBelongsToAKnownLayer) {
+  std::ostringstream unknown;
+  for (const fs::path& f : library_files()) {
+    const std::string layer = layer_of(f);
+    const std::string rel = fs::relative(f, kRoot).string();
+    if (layer.empty() || layer == "cli") continue;  // the umbrella header and the tool
+    if (allowed_includes().count(layer) == 0) unknown << "  " << rel << " (layer '" << layer << "')\n";
+  }
+  EXPECT_TRUE(unknown.str().empty())
+      << "files in folders the layer table does not know (add the layer to the table here and "
+         "in docs/architecture.md):\n"
+      << unknown.str();
+}
+
+TEST(Layering, NoFileIncludesAHeaderOfAHigherOrSiblingLayer) {
+  std::ostringstream violations;
+  int checked = 0;
+  for (const fs::path& f : library_files()) {
+    const std::string layer = layer_of(f);
+    const auto rule = allowed_includes().find(layer);
+    if (rule == allowed_includes().end()) continue;
+    for (const Include& inc : includes_of(f)) {
+      const std::string to = included_layer(inc.target);
+      if (to.empty()) continue;
+      ++checked;
+      if (rule->second.count(to) == 0) {
+        violations << "  " << inc.file << ":" << inc.line << ": layer '" << layer
+                   << "' includes <" << inc.target << "> of layer '" << to << "'\n";
+      }
+    }
+  }
+  EXPECT_GT(checked, 100) << "the scan found too few includes: is WRENCH_BALANCING_SOURCE_DIR right?";
+  EXPECT_TRUE(violations.str().empty()) << "layer violations:\n" << violations.str();
+}
+
+TEST(Layering, PublicHeadersDoNotLeakHeavyDependencies) {
+  std::ostringstream leaks;
+  for (const auto& e : fs::recursive_directory_iterator(kRoot / "include")) {
+    if (!e.is_regular_file() || e.path().extension() != ".hpp") continue;
+    for (const Include& inc : includes_of(e.path())) {
+      for (const std::string& dep : kPrivateDependencies) {
+        if (inc.target.rfind(dep, 0) == 0) {
+          leaks << "  " << inc.file << ":" << inc.line << ": <" << inc.target << ">\n";
+        }
+      }
+    }
+  }
+  EXPECT_TRUE(leaks.str().empty()) << "public headers that include a private dependency:\n"
+                                   << leaks.str();
+}
+
+TEST(Layering, TheCheckSeesAViolation) {
+  // The rule engine itself: a pipeline header including the mock would be refused, a backend
+  // including the pipeline too, and a math layer including the robot interfaces.
+  EXPECT_EQ(allowed_includes().at("pipeline").count("mock"), 0u);
+  EXPECT_EQ(allowed_includes().at("mock").count("pipeline"), 0u);
+  EXPECT_EQ(allowed_includes().at("planning").count("robot"), 0u);
+  EXPECT_EQ(included_layer("wrench_balancing/mock/mock_cell.hpp"), "mock");
+  EXPECT_EQ(included_layer("Eigen/Core"), "");
+  EXPECT_EQ(layer_of(kRoot / "include/wrench_balancing/pipeline/balancer.hpp"), "pipeline");
+  EXPECT_EQ(layer_of(kRoot / "src/mock/mock_cell.cpp"), "mock");
+  EXPECT_EQ(layer_of(kRoot / "include/wrench_balancing/wrench_balancing.hpp"), "");
+}
+
+}  // namespace

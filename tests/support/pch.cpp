@@ -1,0 +1,1 @@
+// Compiles the test executables' precompiled header once (tests/CMakeLists.txt); no code.
