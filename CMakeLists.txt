@@ -22,7 +22,10 @@ set(WRENCH_BALANCING_WITH_YUMI AUTO CACHE STRING
     "ABB YuMi adapter (protobuf, protoc, libcurl): AUTO, ON or OFF")
 set(WRENCH_BALANCING_WITH_MUJOCO AUTO CACHE STRING
     "MuJoCo physics backend (libmujoco-dev, libqhull-dev): AUTO, ON or OFF")
+set(WRENCH_BALANCING_WITH_URDF AUTO CACHE STRING
+    "URDF loader (liburdfdom-dev): AUTO, ON or OFF")
 set_property(CACHE WRENCH_BALANCING_WITH_YUMI PROPERTY STRINGS AUTO ON OFF)
+set_property(CACHE WRENCH_BALANCING_WITH_URDF PROPERTY STRINGS AUTO ON OFF)
 set_property(CACHE WRENCH_BALANCING_WITH_MUJOCO PROPERTY STRINGS AUTO ON OFF)
 if(DEFINED BUILD_TESTING AND NOT BUILD_TESTING)
   set(WRENCH_BALANCING_BUILD_TESTS OFF)
@@ -59,7 +62,7 @@ target_link_libraries(wrench_balancing_core INTERFACE Eigen3::Eigen)
 # wrench_balancing::wrench_balancing — what a controller links: tool calibration, the optimiser
 # (NLopt), the DMG planner, the motion layer, SVG output and the pipeline (Balancer,
 # StandardPlanner). No simulator, no file formats beyond SVG.
-wrench_balancing_sources(WB_LIBRARY_SOURCES core estimation optimization planning motion io
+wrench_balancing_sources(WB_LIBRARY_SOURCES core model estimation optimization planning motion io
                          pipeline)
 add_library(wrench_balancing ${WB_LIBRARY_SOURCES})
 add_library(wrench_balancing::wrench_balancing ALIAS wrench_balancing)
@@ -127,6 +130,21 @@ if(WRENCH_BALANCING_BUILD_YUMI)
   target_link_libraries(wrench_balancing_yumi
     PUBLIC wrench_balancing::wrench_balancing
     PRIVATE protobuf::libprotobuf CURL::libcurl Threads::Threads)
+endif()
+
+# ---------------------------------------------------------------------------------------------
+# ---------------------------------------------------------------------------------------------
+# wrench_balancing::urdf — optional: arm chains from URDF robot descriptions (urdfdom, private);
+# see docs/bring_your_own_robot.md.
+if(WRENCH_BALANCING_BUILD_URDF)
+  wrench_balancing_sources(WB_URDF_SOURCES urdf)
+  add_library(wrench_balancing_urdf ${WB_URDF_SOURCES})
+  add_library(wrench_balancing::urdf ALIAS wrench_balancing_urdf)
+  wrench_balancing_library_properties(wrench_balancing_urdf urdf)
+  # The motion layer's chains (KinematicChain<7> is compiled into the library).
+  target_link_libraries(wrench_balancing_urdf
+    PUBLIC wrench_balancing::wrench_balancing
+    PRIVATE urdfdom::urdfdom_model console_bridge::console_bridge)
 endif()
 
 # ---------------------------------------------------------------------------------------------

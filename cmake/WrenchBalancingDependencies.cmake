@@ -96,4 +96,20 @@ if(NOT _wb_mujoco MATCHES "^(OFF|FALSE|NO|0)$")
 endif()
 wrench_balancing_decide_component(WRENCH_BALANCING_BUILD_MUJOCO WRENCH_BALANCING_WITH_MUJOCO
                                   "MuJoCo backend" "${_wb_missing}")
+# The URDF loader (wrench_balancing::urdf): Debian 12's urdfdom 3.0 (liburdfdom-dev) installs a
+# CMake config with imported targets; it needs console_bridge, which it pulls in.
+set(_wb_missing "")
+string(TOUPPER "${WRENCH_BALANCING_WITH_URDF}" _wb_urdf)
+if(NOT _wb_urdf MATCHES "^(OFF|FALSE|NO|0)$")
+  find_package(urdfdom CONFIG QUIET)
+  find_package(console_bridge CONFIG QUIET)
+  if(NOT urdfdom_FOUND OR NOT TARGET urdfdom::urdfdom_model)
+    list(APPEND _wb_missing "urdfdom (liburdfdom-dev)")
+  endif()
+  if(NOT console_bridge_FOUND OR NOT TARGET console_bridge::console_bridge)
+    list(APPEND _wb_missing "console_bridge (libconsole-bridge-dev)")
+  endif()
+endif()
+wrench_balancing_decide_component(WRENCH_BALANCING_BUILD_URDF WRENCH_BALANCING_WITH_URDF
+                                  "URDF loader" "${_wb_missing}")
 unset(_wb_missing)

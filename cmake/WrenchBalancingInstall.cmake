@@ -55,6 +55,12 @@ if(TARGET wrench_balancing_mujoco)
   list(APPEND WRENCH_BALANCING_COMPONENTS mujoco)
 endif()
 
+if(TARGET wrench_balancing_urdf)
+  wrench_balancing_install_component(wrench_balancing_urdf wrench_balancing_urdfTargets
+    HEADER_DIRS urdf)
+  list(APPEND WRENCH_BALANCING_COMPONENTS urdf)
+endif()
+
 get_target_property(_wb_type wrench_balancing TYPE)
 if(_wb_type STREQUAL "STATIC_LIBRARY")
   set(WRENCH_BALANCING_STATIC_LIBRARY TRUE)

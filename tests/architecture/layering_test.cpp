@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -63,18 +62,29 @@ struct Include {
   std::string target;  // what is included, e.g. "wrench_balancing/pipeline/balancer.hpp"
 };
 
+// The target of an `#include <x>` or `#include "x"` line; "" for any other line. Parsed by hand:
+// GCC 12's <regex> trips -Wmaybe-uninitialized under the sanitizers.
+std::string include_target(const std::string& line) {
+  std::size_t i = line.find_first_not_of(" \t");
+  if (i == std::string::npos || line[i] != '#') return "";
+  i = line.find_first_not_of(" \t", i + 1);
+  if (i == std::string::npos || line.compare(i, 7, "include") != 0) return "";
+  i = line.find_first_not_of(" \t", i + 7);
+  if (i == std::string::npos || (line[i] != '<' && line[i] != '"')) return "";
+  const char close = line[i] == '<' ? '>' : '"';
+  const std::size_t end = line.find(close, i + 1);
+  return end == std::string::npos ? "" : line.substr(i + 1, end - i - 1);
+}
+
 std::vector<Include> includes_of(const fs::path& file) {
-  static const std::regex include_line(R"(^\s*#\s*include\s*[<"]([^>"]+)[>"])");
   std::vector<Include> out;
   std::ifstream in(file);
   std::string text;
   int n = 0;
   while (std::getline(in, text)) {
     ++n;
-    std::smatch m;
-    if (std::regex_search(text, m, include_line)) {
-      out.push_back({fs::relative(file, kRoot).string(), n, m[1].str()});
-    }
+    const std::string target = include_target(text);
+    if (!target.empty()) out.push_back({fs::relative(file, kRoot).string(), n, target});
   }
   return out;
 }
@@ -97,9 +107,10 @@ std::string layer_of(const fs::path& file) {
 
 // The layer a wrench_balancing include points to; "" when it is not one of ours.
 std::string included_layer(const std::string& target) {
-  static const std::regex ours(R"(^wrench_balancing/([a-z_]+)/)");
-  std::smatch m;
-  return std::regex_search(target, m, ours) ? m[1].str() : "";
+  const std::string prefix = "wrench_balancing/";
+  if (target.compare(0, prefix.size(), prefix) != 0) return "";
+  const std::size_t slash = target.find('/', prefix.size());
+  return slash == std::string::npos ? "" : target.substr(prefix.size(), slash - prefix.size());
 }
 
 std::vector<fs::path> library_files() {

@@ -1,0 +1,162 @@
+#pragma once
+/// @file
+/// Arm kinematics from a URDF robot description: the serial chain of revolute joints between two
+/// named links, in the motion layer's convention (each joint rotates about its own z axis after
+/// a fixed origin, motion::RevoluteJoint), with the joint limits of the file, and the fixed
+/// frames hanging below the last joint (tip, TCP, wrist F/T sensor).
+///
+/// Parsing is done by urdfdom (Debian's liburdfdom-dev). This header does not include urdfdom,
+/// tinyxml or console_bridge: consumers of wrench_balancing::urdf need none of them.
+///
+/// What the loader accepts on the path from the base link to the tip link (the whole story is
+/// in docs/bring_your_own_robot.md):
+/// - `revolute` joints with `<limit lower upper velocity>`: lower < upper, velocity > 0;
+/// - `continuous` joints only when ChainOptions::continuous_joint_limit > 0 (they get the
+///   position range [-L, L]) and they carry `<limit velocity>`;
+/// - `fixed` joints anywhere: folded into the neighbouring joint origins;
+/// - any axis direction: a joint whose axis is not +z is re-expressed in a frame whose z is the
+///   axis, which leaves the forward kinematics and the sign of q unchanged.
+/// Everything else on the path (prismatic, floating, planar, mimic joints) is rejected with
+/// std::invalid_argument naming the joint. Joints off the path (fingers, the other arm) are
+/// ignored.
+///
+/// Name clash to know about: urdfdom's namespace is the global ::urdf. In a file that includes
+/// urdfdom and says `using namespace wrench_balancing;`, spell this one wrench_balancing::urdf.
+
+#include <array>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <wrench_balancing/core/assert.hpp>
+#include <wrench_balancing/core/types.hpp>
+#include <wrench_balancing/motion/kinematic_chain.hpp>
+
+namespace wrench_balancing::urdf {
+
+/// A frame rigidly attached to the arm's last moving link: a URDF link's frame, optionally
+/// followed by a fixed offset.
+struct FrameSpec {
+  /// A link attached to the last moving joint through fixed joints only (the last joint's child
+  /// link itself, the flange, a sensor or TCP link). Empty: the chain's tip link.
+  std::string link;
+  /// Pose of the frame in that link's frame (identity: the link's frame itself) [m].
+  RigidTransform X_LinkFrame = RigidTransform::Identity();
+};
+
+/// Options of UrdfModel::chain().
+struct ChainOptions {
+  /// The tool centre point (frame G of docs/conventions.md). Default: the tip link's frame.
+  std::optional<FrameSpec> tcp;
+  /// The wrist force-torque sensor's measurement frame S. Default: none.
+  std::optional<FrameSpec> sensor;
+  /// Position range [-L, L] [rad] given to `continuous` joints. 0 (the default) rejects them:
+  /// planning and IK need finite limits, and the safe range of a "continuous" joint (cables,
+  /// hoses) is a property of the cell that the file does not state.
+  double continuous_joint_limit = 0.0;
+};
+
+/// One arm as data: what a motion::KinematicChain<N> is made of, with the joint count known
+/// only at run time (6 for a UR5e, 7 for a YuMi arm), plus the fixed frames below the last
+/// joint. Frames: B = the base link; J_i = joint i's frame (z = its axis, after its rotation);
+/// J_N = the last joint's frame ("Last").
+struct ChainDescription {
+  std::string robot_name;  ///< the URDF's <robot name>
+  std::string base_link;   ///< frame B
+  std::string tip_link;    ///< the last link of the chain (often the flange or the TCP link)
+  /// The moving joints from the base to the tip, origins in the motion layer's convention:
+  /// X_{J_{i-1} J_i}(q_i) = origin * Rz(q_i), with J_0 = B.
+  std::vector<motion::RevoluteJoint> joints;
+  /// The URDF child link of each joint.
+  std::vector<std::string> child_links;
+  /// Pose of each joint's URDF child link in the joint frame J_i: identity when the URDF axis is
+  /// +z, otherwise the rotation that undoes the re-expression (X_B_child = X_B_Ji * this).
+  std::vector<RigidTransform> X_JointChild;
+  /// Pose of the tip link in J_N.
+  RigidTransform X_LastTip = RigidTransform::Identity();
+  /// Pose of the TCP in J_N (equal to X_LastTip unless ChainOptions::tcp says otherwise).
+  RigidTransform X_LastTcp = RigidTransform::Identity();
+  /// Pose of the wrist F/T sensor frame in J_N, when ChainOptions::sensor named one.
+  std::optional<RigidTransform> X_LastSensor;
+  /// Every link rigidly attached to the last joint (through fixed joints only) with its pose in
+  /// J_N: the last joint's child link, the tip and whatever hangs below it without moving.
+  std::map<std::string, RigidTransform> attached_links;
+
+  /// Number of moving joints.
+  int size() const noexcept { return static_cast<int>(joints.size()); }
+
+  /// Pose of a link in J_N: the fixed transform from the last moving joint's frame to a link
+  /// further down. Throws std::invalid_argument when the link is not in attached_links.
+  const RigidTransform& frame_transform(const std::string& link) const;
+
+  /// Pose of J_N in B at joint positions q [rad] (size() values, chain order). Allocation-free
+  /// but not a hot-path API: use to_kinematic_chain() there. Throws on a wrong size.
+  RigidTransform last_joint_pose(const Eigen::VectorXd& q) const;
+
+  /// Pose of the TCP in B at q: last_joint_pose(q) * X_LastTcp.
+  RigidTransform tcp_pose(const Eigen::VectorXd& q) const { return last_joint_pose(q) * X_LastTcp; }
+};
+
+/// A parsed URDF. Cheap to copy (the parsed model is shared and immutable); thread-safe to use
+/// from several threads once constructed.
+class UrdfModel {
+ public:
+  /// Reads and parses a URDF file. Throws std::invalid_argument when the file cannot be read or
+  /// urdfdom rejects it (the message carries urdfdom's own error lines).
+  static UrdfModel from_file(const std::string& path);
+
+  /// Parses a URDF held in a string; `source` names it in error messages.
+  static UrdfModel from_string(const std::string& xml, const std::string& source = "<string>");
+
+  /// The <robot name>.
+  const std::string& name() const noexcept;
+  /// Where the description came from (the path, or from_string's `source`).
+  const std::string& source() const noexcept;
+  /// The tree's root link (urdfdom requires exactly one).
+  const std::string& root_link() const noexcept;
+  /// True when the description has a link of that name.
+  bool has_link(const std::string& link) const;
+  /// All link names, sorted.
+  std::vector<std::string> link_names() const;
+
+  /// The arm chain from base_link down to tip_link (tip_link must be a descendant of
+  /// base_link). Throws std::invalid_argument, naming the link or joint, for: a missing link; a
+  /// tip that is not below the base (or equal to it); an unsupported joint type on the path
+  /// (prismatic, floating, planar, continuous unless allowed, mimic); bad limits (lower >=
+  /// upper, velocity <= 0, continuous without <limit velocity>); a zero axis; no moving joint;
+  /// a TCP or sensor link that is missing or not rigidly attached to the last joint.
+  ChainDescription chain(const std::string& base_link, const std::string& tip_link,
+                         const ChainOptions& options = {}) const;
+
+  struct Impl;  // urdfdom's model; defined in src/urdf/ only
+
+ private:
+  explicit UrdfModel(std::shared_ptr<const Impl> impl);
+  std::shared_ptr<const Impl> impl_;
+};
+
+/// UrdfModel::from_file(path).chain(base_link, tip_link, options) in one call.
+ChainDescription load_chain(const std::string& path, const std::string& base_link,
+                            const std::string& tip_link, const ChainOptions& options = {});
+
+/// The fixed-size chain of the motion layer (FK, Jacobian, IK) from a description with exactly
+/// N joints; its tip is the TCP (X_LastTcp), as for motion::YumiModel's chains. Throws
+/// std::invalid_argument when the description has another number of joints (and whatever
+/// KinematicChain's constructor rejects).
+template <int N>
+motion::KinematicChain<N> to_kinematic_chain(const ChainDescription& description) {
+  if (description.size() != N) {
+    throw_invalid_argument("urdf::to_kinematic_chain<" + std::to_string(N) + ">", "joints.size()",
+                           description.joints.size(),
+                           "the chain '" + description.base_link + "' -> '" + description.tip_link +
+                               "' has " + std::to_string(description.joints.size()) +
+                               " moving joints; this needs exactly " + std::to_string(N));
+  }
+  std::array<motion::RevoluteJoint, static_cast<std::size_t>(N)> joints;
+  for (std::size_t i = 0; i < joints.size(); ++i) joints[i] = description.joints[i];
+  return motion::KinematicChain<N>(std::move(joints), description.X_LastTcp);
+}
+
+}  // namespace wrench_balancing::urdf
