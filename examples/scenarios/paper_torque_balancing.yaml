@@ -16,6 +16,10 @@ balancing:
   beta: 100
   gamma: 1000
   d_min: 0.15
+  # alpha = 0 leaves every grasp line through the COM optimal; which one SLSQP returns then
+  # hangs on sub-millimetre changes of the estimate, and some overload arm 1. Among them, prefer
+  # the evenest split: solve with alpha = 1e-5 * beta (docs/optimization.md, tie-breaks).
+  force_tie_break: 0.00001
   regions: {preset: sides, exclude_edges: [0]}   # the YuMi cannot reach the far -y edge
 grasps:
   initial:

@@ -38,6 +38,7 @@ struct EstimateArguments {
   double process_noise = 0.01;
   std::string process_noise_per = "second";
   std::string covariance_update = "information";
+  std::string measurement_model = "equilibrium";
   double min_normal_force = estimation::ComKalmanFilterOptions{}.min_normal_force;
   double gate_probability = estimation::ComKalmanFilterOptions{}.gate_probability;
   bool no_change_detection = false;
@@ -180,6 +181,9 @@ ComEstimatorOptions make_options(const EstimateArguments& a) {
   o.filter.covariance_update = a.covariance_update == "joseph"
                                    ? estimation::CovarianceUpdate::kJoseph
                                    : estimation::CovarianceUpdate::kInformation;
+  o.filter.measurement_model = a.measurement_model == "paper"
+                                   ? estimation::MeasurementModel::kPaper
+                                   : estimation::MeasurementModel::kEquilibrium;
   o.filter.min_normal_force = a.min_normal_force;
   o.filter.gate_probability = a.gate_probability;
   o.detect_changes = !a.no_change_detection;
@@ -218,6 +222,7 @@ void run_estimate(const EstimateArguments& args) {
   out["covariance"] = to_json_matrix(filter.covariance());
   out["covariance_3d"] = to_json_matrix(filter.covariance_3d());
   out["mass_kg"] = filter.mass();
+  out["measurement_model"] = std::string(to_string(filter.options().measurement_model));
   out["samples"] = samples;
   out["updates"] = filter.accepted();
   Json rejected;
@@ -238,7 +243,7 @@ void setup_estimate(CLI::App& app) {
                  "CSV of grasp wrenches in the tray frame (columns t,f1x..p2z; docs/estimation.md)")
       ->required();
   app.add_option("--observation-noise", args->observation_noise,
-                 "R = r I on z of eq. (13), per sample [N^2 m^2] (paper: 0.1)")
+                 "R = r I on the observation z, per sample [N^2 m^2] (paper: 0.1)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   app.add_option("--process-noise", args->process_noise,
@@ -251,6 +256,12 @@ void setup_estimate(CLI::App& app) {
   app.add_option("--covariance-update", args->covariance_update, "covariance update form")
       ->capture_default_str()
       ->check(CLI::IsMember({"information", "joseph"}));
+  app.add_option("--measurement-model", args->measurement_model,
+                 "equilibrium: z = tau1 + tau2 + p1 x f1 + p2 x f2, exact for any split of the "
+                 "load between the grasps; paper: eq. (13) as printed, exact only for eq. (6)'s "
+                 "torques (docs/conventions.md)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"equilibrium", "paper"}));
   app.add_option("--min-normal-force", args->min_normal_force,
                  "skip samples with |f_com . n| below this [N]")
       ->capture_default_str();

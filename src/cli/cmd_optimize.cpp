@@ -128,7 +128,8 @@ void run_optimize(const OptimizeArguments& args) {
                     {"beta", problem.weights.beta},
                     {"gamma", problem.weights.gamma},
                     {"d_min", problem.weights.d_min},
-                    {"torque_tie_break", sc.balancing.torque_tie_break}};
+                    {"torque_tie_break", sc.balancing.torque_tie_break},
+                    {"force_tie_break", sc.balancing.force_tie_break}};
   out["p_com"] = to_json_array(problem.p_com);
   out["f_com"] = to_json_array(problem.f_com);
   out["max_violation"] = r.max_violation;

@@ -418,7 +418,8 @@ void run_plan(const PlanArguments& args) {
                     {"beta", w.beta},
                     {"gamma", w.gamma},
                     {"d_min", w.d_min},
-                    {"torque_tie_break", planner.config().torque_tie_break}};
+                    {"torque_tie_break", planner.config().torque_tie_break},
+                    {"force_tie_break", planner.config().force_tie_break}};
   out["arm_load_limit_n"] = config.cell.payload[0].max_force;
   out["targets"] = {{"source", target_source},
                     {"p1_star", point_json(problem.targets[0])},

@@ -26,7 +26,8 @@ struct SeriesSpec {
   std::string name;
   double alpha = 0.0, beta = 0.0;
   int runs = 0;
-  /// With beta = 0, solve with beta = tie_break * alpha (optimization::with_torque_tie_break).
+  /// With beta = 0, solve with beta = tie_break * alpha; with alpha = 0, with alpha =
+  /// tie_break * beta (optimization::with_tie_breaks).
   double tie_break = 0.0;
   // The paper's figures for the table (NaN: not reported).
   double paper_initial_force = std::nan(""), paper_final_force = std::nan("");
@@ -52,6 +53,7 @@ scenario::Scenario make_run(const SeriesSpec& spec, std::uint32_t seed) {
   s.balancing.weights.gamma = 1000.0;
   s.balancing.weights.d_min = 0.15;
   s.balancing.torque_tie_break = spec.tie_break;
+  s.balancing.force_tie_break = spec.tie_break;
   s.balancing.regions.preset = scenario::RegionPreset::kSides;  // the paper kept each grasp on its side of the tray
   // The YuMi cannot reach the far (-y) long edge with the approach normal to it (docs/motion.md).
   s.balancing.regions.exclude_edges = {0};
@@ -227,12 +229,12 @@ void run_reproduce(const ReproduceArguments& args) {
       j["backend"] = args.backend;
       j["alpha"] = r.spec.alpha;
       j["beta"] = r.spec.beta;
-      j["torque_tie_break"] = r.spec.tie_break;
+      j["tie_break"] = r.spec.tie_break;
       // The weights Problem 1 was solved with.
       optimization::BalancingWeights w;
       w.alpha = r.spec.alpha;
       w.beta = r.spec.beta;
-      w = optimization::with_torque_tie_break(w, r.spec.tie_break);
+      w = optimization::with_tie_breaks(w, r.spec.tie_break, r.spec.tie_break);
       j["solved_weights"] = {{"alpha", w.alpha}, {"beta", w.beta}};
       j["runs"] = r.runs;
       j["failures"] = r.failures;

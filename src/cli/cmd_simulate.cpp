@@ -138,7 +138,8 @@ void run_simulate(const SimulateArguments& args) {
                       {"beta", w.beta},
                       {"gamma", w.gamma},
                       {"d_min", w.d_min},
-                      {"torque_tie_break", config.planner.torque_tie_break}};
+                      {"torque_tie_break", config.planner.torque_tie_break},
+                      {"force_tie_break", config.planner.force_tie_break}};
     out["seed"] = s.simulation.seed;
     out["outcome"] = std::string(sim::to_string(ep.outcome));
     out["initial_force_error_n"] = first ? first->report.initial_force_error : 0.0;

@@ -335,8 +335,16 @@ struct MockCell::Impl {
       return;
     }
     truth.wrenches = r.quantities;
-    truth.grasp_wrench[0] = Wrench(r.quantities.f1, r.quantities.tau1);
-    truth.grasp_wrench[1] = Wrench(r.quantities.f2, r.quantities.tau2);
+    // What the arms really carry: the tray's equilibrium with each grasp a 6-DoF spring (the
+    // paper's eq. (4)/(6) would give each arm the whole moment; model/grasp_statics.hpp).
+    const model::GraspStatics statics =
+        model::solve_grasp_statics(p_T3(truth.contacts[0]), p_T3(truth.contacts[1]),
+                                   truth.load.p_com, truth.load.f_com, config.grasp_stiffness);
+    if (statics.status != Status::kOk) {
+      fail("the grasp statics are singular: no equilibrium of the tray");
+      return;
+    }
+    truth.grasp_wrench = statics.grasp_wrench;
     for (int i = 0; i < 2; ++i) {
       const auto k = idx(i);
       truth.arm_force[k] = truth.grasp_wrench[k].force().norm();
@@ -365,14 +373,14 @@ struct MockCell::Impl {
         continue;
       }
       if (fault_active(FaultKind::kStaleSensor, i)) continue;  // the old sample stays
-      const Vector3 f = i == 0 ? truth.wrenches.f1 : truth.wrenches.f2;
-      const Vector3 tau = i == 0 ? truth.wrenches.tau1 : truth.wrenches.tau2;
+      // The wrench the grasp really carries (equilibrium), not the paper's eq. (4)/(6).
+      const Wrench& carried = truth.grasp_wrench[idx(i)];
       estimation::ToolParameters tool = config.tools[idx(i)];
       if (const Fault* drift = find_fault(FaultKind::kBiasDrift, i)) {
         tool.bias_S.force().z() += drift->magnitude * (t - drift->start);
       }
       Wrench reading = estimation::synthesize_raw_reading(
-          Wrench(f, tau), p_T3(truth.contacts[idx(i)]), X_BS[idx(i)], config.X_BT, tool);
+          carried, p_T3(truth.contacts[idx(i)]), X_BS[idx(i)], config.X_BT, tool);
       reading.force() += config.force_noise * Vector3(n01(rng), n01(rng), n01(rng));
       reading.torque() += config.torque_noise * Vector3(n01(rng), n01(rng), n01(rng));
       if (const Fault* spike = find_fault(FaultKind::kSensorSpike, i)) {
@@ -429,6 +437,8 @@ struct MockCell::Impl {
 MockCell::MockCell(const SimCellConfig& config) : impl_(std::make_unique<Impl>(config)) {
   config.tray.validate();
   config.gripper.validate();
+  config.grasp_stiffness[0].validate("SimCellConfig.grasp_stiffness[0]");
+  config.grasp_stiffness[1].validate("SimCellConfig.grasp_stiffness[1]");
   if (!(config.physics_dt > 0.0) || !(config.sensor_rate > 0.0) || !(config.vision_rate > 0.0)) {
     throw_invalid_argument("SimCellConfig", "physics_dt/sensor_rate/vision_rate",
                            config.physics_dt, "must be positive");

@@ -192,9 +192,28 @@ bool Balancer::read_inputs(Time now) {
     }
     ok &= samples_[k(i)].status == robot::SampleStatus::kOk;
   }
-  telemetry_.f_e = telemetry_.load[1].force() - telemetry_.load[0].force();              // eq. (7)
-  telemetry_.tau_e = 0.5 * (telemetry_.load[0].torque() + telemetry_.load[1].torque());  // eq. (7)
+  // eq. (7): f_e, and tau_e = r_a x f_com as the filter's measurement model reads it (the
+  // equilibrium form holds whatever the split of the load between the grasps).
+  const estimation::ComKalmanFilterOptions& filter = options_.estimator.filter;
+  const estimation::MeasuredBalance balance = estimation::measured_balance(
+      grasp_measurement(), filter.min_normal_force, filter.measurement_model);
+  telemetry_.f_e = telemetry_.load[1].force() - telemetry_.load[0].force();
+  telemetry_.tau_e =
+      balance.valid ? balance.tau_e
+                    : Vector3(0.5 * (telemetry_.load[0].torque() + telemetry_.load[1].torque()));
   return ok;
+}
+
+// This tick's grasp wrenches and grasp points in T, as the estimator takes them.
+estimation::ComMeasurement Balancer::grasp_measurement() const noexcept {
+  estimation::ComMeasurement m;
+  m.f1 = telemetry_.load[0].force();
+  m.tau1 = telemetry_.load[0].torque();
+  m.f2 = telemetry_.load[1].force();
+  m.tau2 = telemetry_.load[1].torque();
+  m.p1 = Vector3(telemetry_.grasps[0].p_T.x(), telemetry_.grasps[0].p_T.y(), 0.0);
+  m.p2 = Vector3(telemetry_.grasps[1].p_T.x(), telemetry_.grasps[1].p_T.y(), 0.0);
+  return m;
 }
 
 void Balancer::tick() {
@@ -279,14 +298,7 @@ bool Balancer::check_safety(Time now) {
 // Feeds the COM estimator with this tick's measurement and reacts to a detected load change.
 void Balancer::update_estimate(bool usable, Time now) {
   if (!usable || state_ == BalancerState::kExecuting || state_ == BalancerState::kAborted) return;
-  estimation::ComMeasurement m;
-  m.f1 = telemetry_.load[0].force();
-  m.tau1 = telemetry_.load[0].torque();
-  m.f2 = telemetry_.load[1].force();
-  m.tau2 = telemetry_.load[1].torque();
-  m.p1 = Vector3(telemetry_.grasps[0].p_T.x(), telemetry_.grasps[0].p_T.y(), 0.0);
-  m.p2 = Vector3(telemetry_.grasps[1].p_T.x(), telemetry_.grasps[1].p_T.y(), 0.0);
-  const estimation::ComEstimatorResult r = estimator_.update(m, now);
+  const estimation::ComEstimatorResult r = estimator_.update(grasp_measurement(), now);
   if (r.change_detected) {
     log_.record(now, EventKind::kComChange, "load change detected");
     // A change while a request is open (e.g. an object put down during the move, seen once
@@ -304,7 +316,7 @@ void Balancer::update_estimate(bool usable, Time now) {
       state_entered_ = now;
     }
   }
-  f_com_mean_.add(m.f1 + m.f2);
+  f_com_mean_.add(telemetry_.load[0].force() + telemetry_.load[1].force());
   f_e_mean_.add(telemetry_.f_e);
   tau_e_mean_.add(telemetry_.tau_e);
   for (int i = 0; i < 2; ++i) {

@@ -51,6 +51,7 @@ PredictedBalance predict_balance(const Vector2& p1, const Vector2& p2, const Vec
   out.force_error = r.quantities.f_e.norm();
   out.torque_error = r.quantities.tau_e.norm();
   out.arm_force = {r.quantities.f1.norm(), r.quantities.f2.norm()};
+  // eq. (6): each arm's torque bounded by the whole moment r_a x f_com (docs/conventions.md).
   out.arm_torque = {r.quantities.tau1.norm(), r.quantities.tau2.norm()};
   return out;
 }

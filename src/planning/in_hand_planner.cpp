@@ -69,7 +69,10 @@ void predict_loads(const InHandProblem& problem, const LoadLimits& limits, InHan
       return;
     }
     const double f[2] = {r.quantities.f1.norm(), r.quantities.f2.norm()};      // eq. (2)
-    const double t[2] = {r.quantities.tau1.norm(), r.quantities.tau2.norm()};  // eq. (6)
+    // eq. (6) puts the load's whole moment r_a x f_com on each arm. A real tray shares it
+    // between the grasps (docs/conventions.md), so this is a bound on each arm's torque that
+    // holds for every split in which both grasps resist the load: what a safe plan needs.
+    const double t[2] = {r.quantities.tau1.norm(), r.quantities.tau2.norm()};
     for (std::size_t i = 0; i < 2; ++i) {
       c.peak_force[i] = std::max(c.peak_force[i], f[i] + limits.carried_force[i]);
       c.peak_torque[i] = std::max(c.peak_torque[i], t[i]);

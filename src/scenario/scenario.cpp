@@ -343,7 +343,7 @@ std::vector<model::Polygon2> parse_pieces(const Reader& r, const YAML::Node& n,
 void parse_balancing(const Reader& r, const YAML::Node& n, const std::string& path, Scenario& s) {
   r.check_keys(n, path,
                {"alpha", "beta", "gamma", "d_min", "penalty", "cost", "regions", "multistart",
-                "torque_tie_break"});
+                "torque_tie_break", "force_tie_break"});
   optimization::BalancingWeights& w = s.balancing.weights;
   auto set = [&](const char* key, double& field) {
     if (n[key]) field = r.non_negative(n[key], Reader::join(path, key));
@@ -353,6 +353,7 @@ void parse_balancing(const Reader& r, const YAML::Node& n, const std::string& pa
   set("gamma", w.gamma);
   set("d_min", w.d_min);
   set("torque_tie_break", s.balancing.torque_tie_break);
+  set("force_tie_break", s.balancing.force_tie_break);
   if (n["penalty"]) {
     w.penalty =
         r.choice(n["penalty"], Reader::join(path, "penalty"), {"smooth", "paper"}) == "smooth"
@@ -703,7 +704,8 @@ optimization::GraspRegions Scenario::grasp_regions() const {
 }
 
 optimization::BalancingWeights Scenario::solved_weights() const {
-  return optimization::with_torque_tie_break(balancing.weights, balancing.torque_tie_break);
+  return optimization::with_tie_breaks(balancing.weights, balancing.torque_tie_break,
+                                       balancing.force_tie_break);
 }
 
 planning::DmgOptions Scenario::dmg_options() const {

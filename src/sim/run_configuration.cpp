@@ -53,6 +53,7 @@ pipeline::StandardPlannerConfig planner_config_from(const scenario::Scenario& s,
   p.gripper = s.gripper;
   p.weights = s.balancing.weights;
   p.torque_tie_break = s.balancing.torque_tie_break;
+  p.force_tie_break = s.balancing.force_tie_break;
   p.regions = s.grasp_regions();
   p.regions_set = true;
   p.multistart = s.balancing.multistart;

@@ -1,5 +1,6 @@
-// Tests of `wrench_balancing estimate`: runs the binary on CSV files written from the wrench
-// model (independent truth) and checks the JSON, the rejection counts and the error messages.
+// Tests of `wrench_balancing estimate`: runs the binary on CSV files written from the tray's
+// equilibrium (grasp compliance statics, not the wrench model the paper's eq. (13) inverts) and
+// checks the JSON, the rejection counts, the error messages and both measurement models.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,8 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <wrench_balancing/model/grasp_statics.hpp>
 #include <wrench_balancing/model/tray.hpp>
-#include <wrench_balancing/model/wrench_model.hpp>
 
 #include "cli/cli_runner.hpp"
 
@@ -46,7 +47,8 @@ std::string row(double t, const Vector3& f1, const Vector3& tau1, const Vector3&
 
 const Vector3 kP1(-0.14, 0.0, 0.0), kP2(0.14, 0.0, 0.0);
 
-// 100 Hz samples of a tray + cup; a 100 g block is added at t = 5 s; paper noise on the torques.
+// 100 Hz samples of a tray + cup; a 100 g block is added at t = 5 s; noise v/2 on each torque
+// with v ~ N(0, 0.1 I), so the equilibrium z has the paper's noise.
 // Rows at t = 1.0 (NaN), 1.5 (the tray lifted off: 0 N) and 2.0 (a 5 N m spike) must be
 // rejected with their reasons.
 std::string simulated_csv(model::TrayLoad* final_load) {
@@ -63,9 +65,10 @@ std::string simulated_csv(model::TrayLoad* final_load) {
   for (int k = 0; k < 1000; ++k) {
     const double t = k / 100.0;
     const model::TrayLoad& load = t < 5.0 ? before : after;
-    const auto q = model::evaluate(kP1, kP2, load.p_com, load.f_com).quantities;
+    const auto w = model::solve_grasp_statics(kP1, kP2, load.p_com, load.f_com).grasp_wrench;
     const Vector3 v(n(rng), n(rng), n(rng));
-    Vector3 tau1 = q.tau1 + v, tau2 = q.tau2 + v, f1 = q.f1, f2 = q.f2;
+    Vector3 tau1 = w[0].torque() + 0.5 * v, tau2 = w[1].torque() + 0.5 * v;
+    Vector3 f1 = w[0].force(), f2 = w[1].force();
     if (k == 100) tau1.x() = std::nan("");
     if (k == 150) f1 = f2 = Vector3::Zero();
     if (k == 200) tau1 = tau2 = Vector3(5.0, 0.0, 0.0);
@@ -97,6 +100,34 @@ TEST(CliEstimate, EstimatesTheComAndDetectsTheAddedObject) {
   const double t_change = json["change_times"][0].get<double>();
   EXPECT_GE(t_change, 5.0);
   EXPECT_LE(t_change, 5.2);
+}
+
+TEST(CliEstimate, PaperMeasurementModelHalvesTheOffsetFromTheGraspLine) {
+  // Noise-free physical data (the grasps on the x axis share the moment about it): the default
+  // equilibrium model finds the COM; --measurement-model paper reports half its y offset.
+  const model::TrayLoad load = model::combined_load(
+      model::TrayModel::paper_tray(),
+      {model::PlacedObject::box("cup", Vector2(0.05, 0.06), 0.06, 0.06, 0.1, 0.3)});
+  const auto w = model::solve_grasp_statics(kP1, kP2, load.p_com, load.f_com).grasp_wrench;
+  std::string csv = std::string(kHeader) + "\n";
+  for (int k = 0; k < 200; ++k) {
+    csv += row(k / 100.0, w[0].force(), w[0].torque(), w[1].force(), w[1].torque(), kP1, kP2);
+  }
+  const std::string path = write_file("estimate_models.csv", csv);
+  for (const char* model : {"equilibrium", "paper"}) {
+    const auto run = run_cli({"estimate", "--samples", path, "--measurement-model", model,
+                              "--observation-noise", "1e-6", "--process-noise", "0"});
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const auto json = nlohmann::json::parse(run.out);
+    EXPECT_EQ(json["measurement_model"].get<std::string>(), model);
+    const double y = json["p_com"][1].get<double>();
+    const double expected = std::string(model) == "paper" ? 0.5 * load.p_com.y() : load.p_com.y();
+    EXPECT_NEAR(y, expected, 1e-4) << model << ": " << run.out;
+    EXPECT_NEAR(json["p_com"][0].get<double>(), load.p_com.x(), 1e-3) << model;
+  }
+  const auto bad = run_cli({"estimate", "--samples", path, "--measurement-model", "eq4"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--measurement-model"), std::string::npos) << bad.err;
 }
 
 TEST(CliEstimate, WithoutChangeDetectionReportsNoChange) {

@@ -13,8 +13,8 @@
 #include <wrench_balancing/estimation/change_detector.hpp>
 #include <wrench_balancing/estimation/chi_square.hpp>
 #include <wrench_balancing/estimation/com_estimator.hpp>
+#include <wrench_balancing/model/grasp_statics.hpp>
 #include <wrench_balancing/model/tray.hpp>
-#include <wrench_balancing/model/wrench_model.hpp>
 
 namespace wrench_balancing::estimation {
 namespace {
@@ -23,14 +23,16 @@ const Vector3 kP1(-0.14, 0.0, 0.0);
 const Vector3 kP2(0.14, 0.0, 0.0);
 constexpr double kRate = 100.0;  // samples per second
 
-// Noise-free grasp wrenches of the model for a load.
+// Noise-free grasp wrenches for a load: the tray's equilibrium with equal grasp stiffness.
 ComMeasurement clean_measurement(const model::TrayLoad& load) {
-  const model::WrenchModelQuantities q =
-      model::evaluate(kP1, kP2, load.p_com, load.f_com).quantities;
-  return ComMeasurement{q.f1, q.tau1, q.f2, q.tau2, kP1, kP2};
+  const model::GraspStatics s = model::solve_grasp_statics(kP1, kP2, load.p_com, load.f_com);
+  EXPECT_EQ(s.status, Status::kOk);
+  const auto& w = s.grasp_wrench;
+  return ComMeasurement{w[0].force(), w[0].torque(), w[1].force(), w[1].torque(), kP1, kP2};
 }
 
-// Sensor noise: v ~ N(0, 0.1 I) on both torques (the paper's R, exactly, on z) and 0.05 N per
+// Sensor noise: v/2 with v ~ N(0, 0.1 I) on each torque (the paper's R, exactly, on the
+// equilibrium z = tau1 + tau2 + ...) and 0.05 N per
 // force axis and arm (|f_com| then has 0.07 N noise, below the detector's assumed 0.1 N).
 struct NoisySource {
   std::mt19937 rng;
@@ -40,8 +42,8 @@ struct NoisySource {
     ComMeasurement m = clean;
     const double s = std::sqrt(0.1);
     const Vector3 v(s * n(rng), s * n(rng), s * n(rng));
-    m.tau1 += v;
-    m.tau2 += v;
+    m.tau1 += 0.5 * v;
+    m.tau2 += 0.5 * v;
     m.f1 += 0.05 * Vector3(n(rng), n(rng), n(rng));
     m.f2 += 0.05 * Vector3(n(rng), n(rng), n(rng));
     return m;

@@ -1,4 +1,7 @@
-// Tests of the COM Kalman filter, eq. (12)-(14), against the wrench model (eq. 1-9) as truth.
+// Tests of the COM Kalman filter, eq. (12)-(14). The data come from the tray's equilibrium with
+// arbitrary splits of the load between the grasps (not from the wrench model the paper's form
+// inverts); the paper's eq. (13) is checked against its own model and its bias on physical data
+// is recorded.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,10 +22,39 @@ namespace {
 constexpr double kNeesBandLow = 1.6272798250184628;
 constexpr double kNeesBandHigh = 2.410578955063109;
 
-// The wrenches of the model (eq. 2, 6) for a load f_com at p_com, plus the same noise sample v on
-// both torques, so that the noise on z = (tau1 + tau2)/2 - ... is exactly v ~ N(0, R).
+// How the load is shared beyond what equilibrium fixes. Any values give wrenches that satisfy
+// f1 + f2 = f_com and tau1 + tau2 + p1 x f1 + p2 x f2 = p_com x f_com: gripper 1 takes
+// `force_share` of f_com plus a squeeze along the grasp line, and `torque_share` of the moment
+// the forces leave plus an internal twist; gripper 2 takes the rest.
+struct Split {
+  double force_share = 0.5;
+  double squeeze = 0.0;  // [N], along p2 - p1 on gripper 1 and opposite on gripper 2
+  double torque_share = 0.5;
+  Vector3 twist = Vector3::Zero();  // [N m], on gripper 1 and opposite on gripper 2
+};
+// Deliberately far from even and from eq. (4): the default data of these tests.
+const Split kUnevenSplit{0.35, 0.8, 0.7, Vector3(0.01, -0.02, 0.005)};
+
+// Grasp wrenches in equilibrium with f_com at p_com under `split`, plus noise v/2 on each torque
+// so that the noise on the equilibrium z = tau1 + tau2 + p1 x f1 + p2 x f2 is exactly v ~ N(0, R).
 ComMeasurement simulate(const Vector3& p1, const Vector3& p2, const Vector3& p_com,
-                        const Vector3& f_com, const Vector3& v = Vector3::Zero()) {
+                        const Vector3& f_com, const Vector3& v = Vector3::Zero(),
+                        const Split& split = kUnevenSplit) {
+  ComMeasurement m;
+  m.p1 = p1;
+  m.p2 = p2;
+  m.f1 = split.force_share * f_com + split.squeeze * (p2 - p1).normalized();
+  m.f2 = f_com - m.f1;
+  const Vector3 moment = p_com.cross(f_com) - p1.cross(m.f1) - p2.cross(m.f2);
+  m.tau1 = split.torque_share * moment + split.twist + 0.5 * v;
+  m.tau2 = moment - split.torque_share * moment - split.twist + 0.5 * v;
+  return m;
+}
+
+// The wrenches of the paper's model (eq. 2, 6: each arm carries r_a x f_com), plus the same
+// noise sample v on both torques, so that the noise on the paper's z = (tau1 + tau2)/2 - ... is v.
+ComMeasurement simulate_paper_model(const Vector3& p1, const Vector3& p2, const Vector3& p_com,
+                                    const Vector3& f_com, const Vector3& v = Vector3::Zero()) {
   const model::WrenchModelResult r = model::evaluate(p1, p2, p_com, f_com);
   EXPECT_EQ(r.status, Status::kOk);
   ComMeasurement m;
@@ -56,25 +88,96 @@ model::TrayLoad paper_load() {
 const Vector3 kP1(-0.14, -0.02, 0.0);
 const Vector3 kP2(0.14, 0.03, 0.0);
 
-TEST(ComObservation, MatchesEquation13ForRandomTiltedLoads) {
+TEST(ComObservation, EquilibriumFormIsExactForEverySplit) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-0.15, 0.15);
+  std::uniform_real_distribution<double> share(-0.5, 1.5);
   for (int i = 0; i < 200; ++i) {
     const Vector3 p1(u(rng) - 0.2, u(rng), 0), p2(u(rng) + 0.2, u(rng), 0), c(u(rng), u(rng), 0);
     const Vector3 f_com(3 * u(rng), 3 * u(rng), -4.0 + u(rng));  // tilted tray: in-plane load
-    const ComObservation o = make_observation(simulate(p1, p2, c, f_com), 0.5);
+    const Split split{share(rng), 10 * u(rng), share(rng), Vector3(u(rng), u(rng), u(rng))};
+    const ComObservation o = make_observation(simulate(p1, p2, c, f_com, Vector3::Zero(), split),
+                                              0.5, MeasurementModel::kEquilibrium);
     ASSERT_EQ(o.status, ComUpdateStatus::kAccepted);
-    // z = C p_com with C = -S(f_com) (eq. 13), computed independently here.
+    // z = C p_com with C = -S(f_com), computed independently here.
     const Vector3 expected_z = -f_com.cross(c);
     EXPECT_LT((o.z - expected_z).norm(), 1e-12);
     EXPECT_LT((o.C * c.head<2>() - expected_z).norm(), 1e-12);
     EXPECT_LT((o.C - (-skew(f_com)).leftCols<2>()).norm(), 1e-14);
+    EXPECT_NEAR(o.mass, f_com.norm() / kStandardGravity, 1e-15);
+  }
+}
+
+TEST(ComObservation, PaperFormMatchesEquation13OnThePapersModel) {
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> u(-0.15, 0.15);
+  for (int i = 0; i < 200; ++i) {
+    const Vector3 p1(u(rng) - 0.2, u(rng), 0), p2(u(rng) + 0.2, u(rng), 0), c(u(rng), u(rng), 0);
+    const Vector3 f_com(3 * u(rng), 3 * u(rng), -4.0 + u(rng));
+    const ComObservation o =
+        make_observation(simulate_paper_model(p1, p2, c, f_com), 0.5, MeasurementModel::kPaper);
+    ASSERT_EQ(o.status, ComUpdateStatus::kAccepted);
+    EXPECT_LT((o.z - (-f_com.cross(c))).norm(), 1e-12);
     // eq. (14) equals eq. (3) of the model.
     const model::WrenchModelQuantities q = model::evaluate(p1, p2, c, f_com).quantities;
     EXPECT_NEAR(o.r1_prime, q.r1_prime, 1e-12);
     EXPECT_NEAR(o.r2_prime, q.r2_prime, 1e-12);
-    EXPECT_NEAR(o.mass, f_com.norm() / kStandardGravity, 1e-15);
   }
+}
+
+TEST(ComObservation, PaperFormPutsAPhysicalComHalfwayToTheGraspLine) {
+  // Physical wrenches with the forces of eq. (2) (the lever rule) and the load's moment about
+  // the grasp line shared in any proportion: eq. (13) sees only tau1 + tau2 = r_a x f_com and
+  // halves it, so it reports q + r_a / 2, half the COM's offset from the grasp line.
+  const Vector3 p1(-0.15, 0.0, 0.0), p2(0.15, 0.0, 0.0), c(0.02, 0.04, 0.0);
+  const Vector3 f_com(0.0, 0.0, -2.0);
+  const model::WrenchModelQuantities q = model::evaluate(p1, p2, c, f_com).quantities;
+  for (double torque_share : {0.0, 0.3, 0.5, 1.0}) {
+    const Split lever{q.r2_prime, 0.0, torque_share, Vector3::Zero()};  // f1 = r'_2 f_com
+    const ComMeasurement m = simulate(p1, p2, c, f_com, Vector3::Zero(), lever);
+    // The example of docs/conventions.md: eq. (4) would put -0.08 N m about x on each arm.
+    EXPECT_NEAR((m.tau1 + m.tau2).x(), -0.08, 1e-12);
+    const ComObservation paper = make_observation(m, 0.5, MeasurementModel::kPaper);
+    const ComObservation eq = make_observation(m, 0.5, MeasurementModel::kEquilibrium);
+    // Both are exact in x (along the grasp line the COM is fixed by the forces) ...
+    const Vector2 s_paper = paper.C.colPivHouseholderQr().solve(paper.z);
+    const Vector2 s_eq = eq.C.colPivHouseholderQr().solve(eq.z);
+    EXPECT_NEAR(s_eq.x(), c.x(), 1e-12);
+    EXPECT_NEAR(s_eq.y(), c.y(), 1e-12);
+    EXPECT_NEAR(s_paper.x(), c.x(), 1e-12);
+    // ... but across it the paper's form halves the offset: 2 cm instead of 4 cm.
+    EXPECT_NEAR(s_paper.y(), 0.5 * c.y(), 1e-12);
+    // The measured balance: tau_e of eq. (7) is r_a x f_com in the equilibrium form, half of it
+    // in the paper's.
+    EXPECT_LT((measured_balance(m, 0.5).tau_e - q.tau_e).norm(), 1e-12);
+    EXPECT_LT((measured_balance(m, 0.5, MeasurementModel::kPaper).tau_e - 0.5 * q.tau_e).norm(),
+              1e-12);
+  }
+}
+
+TEST(ComKalmanFilter, EquilibriumEstimateLandsWithinAMillimetreForRandomSplits) {
+  // Many seeded runs, each with its own random split and noisy data at the paper's noise level:
+  // the equilibrium estimate is within 1 mm of the true COM whatever the split.
+  std::mt19937 rng(2024);
+  std::uniform_real_distribution<double> share(0.0, 1.0);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const model::TrayLoad load = paper_load();
+  const Matrix3 L = (0.001 * Matrix3::Identity()).llt().matrixL();
+  double worst = 0.0;
+  for (int run = 0; run < 20; ++run) {
+    const Split split{share(rng), 2.0 * u(rng), share(rng),
+                      Vector3(0.02 * u(rng), 0.02 * u(rng), 0.02 * u(rng))};
+    ComKalmanFilterOptions options;
+    options.observation_covariance = 0.001 * Matrix3::Identity();
+    options.process_noise.setZero();  // a static load
+    ComKalmanFilter filter(options);
+    for (int k = 0; k < 2000; ++k) {
+      filter.update(simulate(kP1, kP2, load.p_com, load.f_com, draw(rng, L), split), 1e-3);
+    }
+    EXPECT_EQ(filter.accepted(), 2000u) << "run " << run;
+    worst = std::max(worst, (filter.estimate() - load.p_com).norm());
+  }
+  EXPECT_LT(worst, 1e-3);
 }
 
 TEST(ComKalmanFilter, ConvergesToTrueComWithPaperNoise) {
@@ -97,8 +200,8 @@ TEST(ComKalmanFilter, ConvergesToTrueComWithPaperNoise) {
     for (int k = 0; k < 5000; ++k) {
       ComMeasurement m = clean;
       const Vector3 v = draw(rng, L);
-      m.tau1 += v;
-      m.tau2 += v;
+      m.tau1 += 0.5 * v;  // the equilibrium z sums the torques: its noise is exactly v
+      m.tau2 += 0.5 * v;
       filter.update(m, 1e-3);
     }
     EXPECT_NEAR(filter.covariance()(0, 0), P_ss, 1e-3 * P_ss);
@@ -126,8 +229,8 @@ TEST(ComKalmanFilter, ConvergesToMillimetresWithoutProcessNoise) {
     for (int k = 0; k < 5000; ++k) {
       ComMeasurement m = clean;
       const Vector3 v = draw(rng, L);
-      m.tau1 += v;
-      m.tau2 += v;
+      m.tau1 += 0.5 * v;  // the equilibrium z sums the torques: its noise is exactly v
+      m.tau2 += 0.5 * v;
       filter.update(m, 1e-3);
     }
     EXPECT_NEAR(filter.covariance()(0, 0), P_n, 1e-9 * P_n);

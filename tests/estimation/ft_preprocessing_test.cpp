@@ -10,6 +10,7 @@
 #include <wrench_balancing/estimation/com_kalman_filter.hpp>
 #include <wrench_balancing/estimation/ft_preprocessing.hpp>
 #include <wrench_balancing/estimation/tool_calibration.hpp>
+#include <wrench_balancing/model/grasp_statics.hpp>
 #include <wrench_balancing/model/wrench_model.hpp>
 
 namespace wrench_balancing::estimation {
@@ -151,14 +152,18 @@ TEST(FtPreprocessing, SynthesizedReadingsRoundTripForRandomPoses) {
 }
 
 TEST(FtPreprocessing, TwoArmsFromRawReadingsFeedTheFilter) {
-  // End to end: the wrench model gives (f_i, tau_i) in T; each arm's sensor sees them through its
-  // own pose and tool; preprocessing recovers them and the filter's observation is eq. (13).
+  // End to end: the tray's equilibrium gives (f_i, tau_i) in T; each arm's sensor sees them
+  // through its own pose and tool; preprocessing recovers them and the filter's observation is
+  // z = C p_com.
   const Vector3 p1(-0.14, 0.0, 0.0), p2(0.14, 0.01, 0.0), c(0.03, -0.02, 0.0);
   const RigidTransform X_BT =
       pose(Eigen::AngleAxisd(0.3, Vector3(1, 1, 0).normalized()).toRotationMatrix(),
            Vector3(0.35, 0.0, 0.2));
   const Vector3 f_com = X_BT.linear().transpose() * Vector3(0, 0, -0.4 * kG);  // weight in T
-  const model::WrenchModelQuantities q = model::evaluate(p1, p2, c, f_com).quantities;
+  const model::GraspStatics statics = model::solve_grasp_statics(p1, p2, c, f_com);
+  ASSERT_EQ(statics.status, Status::kOk);
+  const Wrench& w_1 = statics.grasp_wrench[0];
+  const Wrench& w_2 = statics.grasp_wrench[1];
   ToolParameters tool;
   tool.mass = 0.58;
   tool.p_SoC = Vector3(0.008, 0.012, 0.07);
@@ -166,9 +171,9 @@ TEST(FtPreprocessing, TwoArmsFromRawReadingsFeedTheFilter) {
                                     X_BT * p1 + Vector3(0, 0.05, 0.12));
   const RigidTransform X_BS2 = pose(Eigen::AngleAxisd(-2.0, Vector3::UnitX()).toRotationMatrix(),
                                     X_BT * p2 + Vector3(0, -0.05, 0.12));
-  RawWrenchSample s1{synthesize_raw_reading(Wrench(q.f1, q.tau1), p1, X_BS1, X_BT, tool), X_BS1,
+  RawWrenchSample s1{synthesize_raw_reading(w_1, p1, X_BS1, X_BT, tool), X_BS1,
                      X_BT, p1};
-  RawWrenchSample s2{synthesize_raw_reading(Wrench(q.f2, q.tau2), p2, X_BS2, X_BT, tool), X_BS2,
+  RawWrenchSample s2{synthesize_raw_reading(w_2, p2, X_BS2, X_BT, tool), X_BS2,
                      X_BT, p2};
   const PreprocessedWrench w1 = preprocess_wrench(s1, tool);
   const PreprocessedWrench w2 = preprocess_wrench(s2, tool);

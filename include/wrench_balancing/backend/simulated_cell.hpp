@@ -17,6 +17,7 @@
 #include <wrench_balancing/core/types.hpp>
 #include <wrench_balancing/core/wrench.hpp>
 #include <wrench_balancing/estimation/ft_preprocessing.hpp>
+#include <wrench_balancing/model/grasp_statics.hpp>
 #include <wrench_balancing/model/gripper.hpp>
 #include <wrench_balancing/model/payload.hpp>
 #include <wrench_balancing/model/tray.hpp>
@@ -102,6 +103,10 @@ struct SimCellConfig {
   double hold_force_min = 10.0;  ///< grip force at/above which a gripper holds rigidly [N]
   double slide_force_max = 8.0;  ///< grip force at/below which fingers can slide [N]
 
+  /// Compliance of each grasp, which splits the load's moment between the arms (the problem is
+  /// statically indeterminate; model/grasp_statics.hpp). Mock only: MuJoCo gets the split from
+  /// its contacts. Equal by default: an even split.
+  std::array<model::GraspStiffness, 2> grasp_stiffness{};
   /// Physics: above these the arm drops the tray and the episode fails.
   std::array<model::ArmLoadLimits, 2> payload{};
   /// Mock only: a holding gripper pulled this far from its contact drags the tray [m].

@@ -6,10 +6,17 @@
 /// tau_i are the force and torque the tray exerts on gripper i at p_i; f_com = f1 + f2 is the
 /// load's weight.
 ///
-/// Derivation of eq. (13) from eq. (2), (5), (6): f1 = r'_2 f_com and f2 = r'_1 f_com (because
-/// r'_1 + r'_2 = 1), which gives eq. (14). Then (tau1 + tau2)/2 = r_a x f_com with
-/// r_a = p_com - q, q = r'_1 p2 + r'_2 p1, so (tau1 + tau2)/2 = -f_com x p_com + f_com x q and
-///   z := (tau1 + tau2)/2 - S(f_com) q = -S(f_com) p_com = C p_com,   C = -S(f_com).
+/// Two measurement models share C = -S(f_com) (MeasurementModel):
+///  - kEquilibrium (default): the tray's moment balance about the origin of T,
+///      z := tau1 + tau2 + p1 x f1 + p2 x f2 = p_com x f_com = -S(f_com) p_com = C p_com.
+///    It holds for any split of the load between the grasps (model/grasp_statics.hpp), so it is
+///    exact on a real robot, whose two grasps share the load's moment.
+///  - kPaper: eq. (13) as printed. From eq. (2), (5), (6): f1 = r'_2 f_com, f2 = r'_1 f_com
+///    (eq. 14), and (tau1 + tau2)/2 = r_a x f_com with r_a = p_com - q, q = r'_1 p2 + r'_2 p1, so
+///      z := (tau1 + tau2)/2 - S(f_com) q = C p_com.
+///    Exact only when each arm carries the whole moment r_a x f_com (eq. 6). With physical
+///    torques (tau1 + tau2 = r_a x f_com in total) it places the COM at half its distance from
+///    the grasp line, whatever the split (tests/estimation/com_kalman_filter_test.cpp shows it).
 ///
 /// C has rank 2 (its null space is f_com): the COM component along the load is unobservable. The
 /// state is therefore the in-plane coordinates s = (x, y) of p_com = E s, E = [e_x e_y] (the
@@ -94,6 +101,17 @@ constexpr Status to_status(ComUpdateStatus s) noexcept {
   return Status::kInternalError;
 }
 
+/// Which relation between the grasp wrenches and p_com the filter inverts (see the file comment).
+enum class MeasurementModel : std::uint8_t {
+  kEquilibrium = 0,  ///< z = tau1 + tau2 + p1 x f1 + p2 x f2: exact for every split (default)
+  kPaper,            ///< eq. (13): z = (tau1 + tau2)/2 - S(f_com) q: exact for eq. (6)'s torques
+};
+
+/// Stable lower-case name ("equilibrium", "paper") used in YAML, JSON and on the command line.
+constexpr std::string_view to_string(MeasurementModel m) noexcept {
+  return m == MeasurementModel::kPaper ? "paper" : "equilibrium";
+}
+
 /// The observation of eq. (13)-(14) for one measurement.
 struct ComObservation {
   /// kAccepted when z and C are valid; kNonFinite or kLowNormalLoad otherwise.
@@ -101,14 +119,17 @@ struct ComObservation {
   Vector3 f_com = Vector3::Zero();  ///< f1 + f2 [N]
   double r1_prime = 0.0;            ///< eq. (14): f2 . n / f_com . n
   double r2_prime = 0.0;            ///< eq. (14): f1 . n / f_com . n
-  Vector3 z = Vector3::Zero();      ///< eq. (13) [N m]
+  Vector3 z = Vector3::Zero();      ///< the measurement of the chosen model [N m]
   Matrix32 C = Matrix32::Zero();    ///< eq. (13) C = -S(f_com), restricted to the plane: C E [N]
   double mass = 0.0;                ///< |f_com| / g [kg]
 };
 
-/// Builds eq. (13)-(14) from a measurement. n = +z of T. Loads with |f_com . n| below
-/// `min_normal_force` [N] give kLowNormalLoad.
-inline ComObservation make_observation(const ComMeasurement& m, double min_normal_force) noexcept {
+/// Builds the observation z = C p_com (eq. 13-14, or the equilibrium form) from a measurement.
+/// n = +z of T. Loads with |f_com . n| below `min_normal_force` [N] give kLowNormalLoad (both
+/// models: eq. (14) and the plane restriction need a load across the tray).
+inline ComObservation make_observation(
+    const ComMeasurement& m, double min_normal_force,
+    MeasurementModel model = MeasurementModel::kEquilibrium) noexcept {
   ComObservation o;
   if (!m.f1.allFinite() || !m.tau1.allFinite() || !m.f2.allFinite() || !m.tau2.allFinite() ||
       !m.p1.allFinite() || !m.p2.allFinite()) {
@@ -122,17 +143,53 @@ inline ComObservation make_observation(const ComMeasurement& m, double min_norma
     o.status = ComUpdateStatus::kLowNormalLoad;
     return o;
   }
-  o.r1_prime = m.f2.z() / f_com_n;                          // eq. (14)
-  o.r2_prime = m.f1.z() / f_com_n;                          // eq. (14)
-  const Vector3 q = o.r1_prime * m.p2 + o.r2_prime * m.p1;  // r'_1 p2 + r'_2 p1
-  o.z = 0.5 * (m.tau1 + m.tau2) - o.f_com.cross(q);         // eq. (13)
-  // eq. (13): C = -S(f_com); its first two columns are C E for p_com = (x, y, 0).
+  o.r1_prime = m.f2.z() / f_com_n;  // eq. (14)
+  o.r2_prime = m.f1.z() / f_com_n;  // eq. (14)
+  if (model == MeasurementModel::kPaper) {
+    const Vector3 q = o.r1_prime * m.p2 + o.r2_prime * m.p1;  // r'_1 p2 + r'_2 p1
+    o.z = 0.5 * (m.tau1 + m.tau2) - o.f_com.cross(q);         // eq. (13)
+  } else {
+    o.z = m.tau1 + m.tau2 + m.p1.cross(m.f1) + m.p2.cross(m.f2);  // = p_com x f_com
+  }
+  // C = -S(f_com); its first two columns are C E for p_com = (x, y, 0).
   const Vector3& f = o.f_com;
   o.C << 0.0, f.z(),  //
       -f.z(), 0.0,    //
       f.y(), -f.x();
   o.status = ComUpdateStatus::kAccepted;
   return o;
+}
+
+/// The measured balance of eq. (7)/(9): f_e and tau_e from two grasp wrenches.
+struct MeasuredBalance {
+  bool valid = false;               ///< false for NaN/Inf input or a load too small (see below)
+  Vector3 f_com = Vector3::Zero();  ///< f1 + f2 [N]
+  Vector3 f_e = Vector3::Zero();    ///< eq. (7): f2 - f1 [N]
+  Vector3 tau_e = Vector3::Zero();  ///< r_a x f_com as measured [N m]
+};
+
+/// f_e = f2 - f1 and tau_e = r_a x f_com from a measurement. kEquilibrium: tau_e = z - q x
+/// f_com with the equilibrium z and q = r'_1 p2 + r'_2 p1 (eq. 14 from the measured forces), the
+/// load's moment about the point q on the grasp line, whatever the split. kPaper: eq. (7) as
+/// printed, (tau1 + tau2)/2, which is half of that on a real robot.
+inline MeasuredBalance measured_balance(
+    const ComMeasurement& m, double min_normal_force,
+    MeasurementModel model = MeasurementModel::kEquilibrium) noexcept {
+  MeasuredBalance b;
+  const ComObservation o = make_observation(m, min_normal_force, MeasurementModel::kEquilibrium);
+  if (o.status == ComUpdateStatus::kNonFinite) return b;
+  b.f_com = m.f1 + m.f2;
+  b.f_e = m.f2 - m.f1;
+  if (model == MeasurementModel::kPaper) {
+    b.tau_e = 0.5 * (m.tau1 + m.tau2);  // eq. (7)
+    b.valid = true;
+    return b;
+  }
+  if (o.status != ComUpdateStatus::kAccepted) return b;  // q needs eq. (14)
+  const Vector3 q = o.r1_prime * m.p2 + o.r2_prime * m.p1;
+  b.tau_e = o.z - q.cross(o.f_com);
+  b.valid = true;
+  return b;
 }
 
 /// Per what time the process noise is given.
@@ -165,6 +222,9 @@ struct ComKalmanFilterOptions {
   /// the innovation (3 dof). 0 disables the gate.
   double gate_probability = 1e-6;
   CovarianceUpdate covariance_update = CovarianceUpdate::kInformation;
+  /// Which relation the filter inverts: the equilibrium (exact for every split of the load
+  /// between the grasps; default) or the paper's eq. (13).
+  MeasurementModel measurement_model = MeasurementModel::kEquilibrium;
 
   /// Throws std::invalid_argument naming the bad field.
   void validate() const {
@@ -193,6 +253,11 @@ struct ComKalmanFilterOptions {
     if (!(gate_probability >= 0.0 && gate_probability < 1.0)) {
       throw_invalid_argument(where, "gate_probability", gate_probability,
                              "must be in [0, 1) (0 disables the gate)");
+    }
+    if (measurement_model != MeasurementModel::kEquilibrium &&
+        measurement_model != MeasurementModel::kPaper) {
+      throw_invalid_argument(where, "measurement_model", static_cast<int>(measurement_model),
+                             "must be kEquilibrium or kPaper");
     }
   }
 };
@@ -258,7 +323,8 @@ class ComKalmanFilter {
       return result;
     }
     predict(dt);
-    result.observation = make_observation(m, options_.min_normal_force);
+    result.observation =
+        make_observation(m, options_.min_normal_force, options_.measurement_model);
     result.mass = result.observation.mass;
     if (result.observation.status != ComUpdateStatus::kAccepted) {
       result.status = result.observation.status;

@@ -12,7 +12,8 @@
 ///  - gripper requests complete after a latency (RWS commands take hundreds of ms);
 ///  - contacts: a holding gripper keeps its contact point; a sliding one follows its TCP
 ///    (forward kinematics, expressed in T); the tray itself stays put (quasi-static);
-///  - loads from the true COM of tray + objects;
+///  - loads from the true COM of tray + objects, split between the grasps by the tray's
+///    equilibrium with each grasp a 6-DoF spring (model/grasp_statics.hpp), not by eq. (4)/(6);
 ///  - sensor readings: the inverse of the preprocessing (tool gravity, bias, noise) at 1 kHz;
 ///  - vision: the tray pose with noise at 30 Hz;
 ///  - scripted object events and injected faults.

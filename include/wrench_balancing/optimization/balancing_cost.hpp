@@ -82,6 +82,23 @@ inline BalancingWeights with_torque_tie_break(BalancingWeights w, double tie_bre
   return w;
 }
 
+/// The mirror case. With alpha = 0 (torque balancing only) every grasp pair whose line passes
+/// through the COM is optimal, and which one SLSQP returns depends on sub-millimetre changes of
+/// the estimate: some of those pairs put most of the load on one arm (the planner then refuses
+/// them). A tie-break > 0 solves with alpha = tie_break * beta, which picks the evenest split
+/// among them. Mind the units: eq. (10) weighs ||f_e||^2 [N^2] against ||r_a||^2 [m^2], so a
+/// tie-break of 1e-5 already decides. 0 solves the paper's problem exactly. Beyond the paper.
+inline BalancingWeights with_force_tie_break(BalancingWeights w, double tie_break) {
+  if (w.alpha == 0.0 && tie_break > 0.0) w.alpha = tie_break * w.beta;
+  return w;
+}
+
+/// Both tie-breaks (at most one applies: each needs its own weight to be 0).
+inline BalancingWeights with_tie_breaks(BalancingWeights w, double torque_tie_break,
+                                        double force_tie_break) {
+  return with_force_tie_break(with_torque_tie_break(w, torque_tie_break), force_tie_break);
+}
+
 /// The three terms of the cost at one configuration (already weighted).
 struct BalancingCostTerms {
   double force = 0.0;     ///< alpha (r'_1 - r'_2)^2, or alpha ||f_e||^2 in the wrench form

@@ -143,7 +143,8 @@ struct BalancerTelemetry {
   bool data_valid = false;
   std::array<Wrench, 2> load{};
   Vector3 f_e = Vector3::Zero();                      ///< measured f2 - f1 (eq. 7) [N]
-  Vector3 tau_e = Vector3::Zero();                    ///< measured (tau1 + tau2)/2 (eq. 7) [N m]
+  /// Measured r_a x f_com (eq. 7), read with the filter's measurement model [N m].
+  Vector3 tau_e = Vector3::Zero();
   std::array<planning::ContactWaypoint, 2> grasps{};  ///< from FK and vision
   Vector3 p_com = Vector3::Zero();                    ///< current estimate [m]
   Matrix2 com_covariance = Matrix2::Zero();
@@ -219,6 +220,7 @@ class Balancer {
   void stream_holds(int except_arm) noexcept;
   bool check_safety(robot::Time now);
   void update_estimate(bool usable, robot::Time now);
+  estimation::ComMeasurement grasp_measurement() const noexcept;
   void on_idle(robot::Time now);
   void on_estimating(bool usable, robot::Time now);
   void on_verifying(robot::Time now);

@@ -34,6 +34,9 @@ struct StandardPlannerConfig {
   /// With beta = 0, Problem 1 is solved with beta = torque_tie_break * alpha
   /// (optimization::with_torque_tie_break); 0 (default) solves `weights` exactly.
   double torque_tie_break = 0.0;
+  /// With alpha = 0, Problem 1 is solved with alpha = force_tie_break * beta
+  /// (optimization::with_force_tie_break); 0 (default) solves `weights` exactly.
+  double force_tie_break = 0.0;
   /// The grasp regions g_i(p_i) <= 0; default: each grasp on its side, in the graspable band,
   /// without the outline edges in `unreachable_edges`.
   optimization::GraspRegions regions;
@@ -62,7 +65,8 @@ class StandardPlanner final : public BalancePlanner {
   const StandardPlannerConfig& config() const noexcept { return config_; }
   /// The weights Problem 1 is solved with (`weights` with the tie-break applied).
   optimization::BalancingWeights solved_weights() const noexcept {
-    return optimization::with_torque_tie_break(config_.weights, config_.torque_tie_break);
+    return optimization::with_tie_breaks(config_.weights, config_.torque_tie_break,
+                                         config_.force_tie_break);
   }
   /// The optimiser's answer of the last plan() call (unset when the request gave targets).
   const optimization::BalancingResult& last_optimization() const noexcept { return last_opt_; }

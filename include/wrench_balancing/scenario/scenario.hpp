@@ -88,6 +88,9 @@ struct BalancingSection {
   /// `torque_tie_break`: with beta = 0, solve with beta = this * alpha (see
   /// optimization::with_torque_tie_break); 0 (default) solves the file's weights exactly.
   double torque_tie_break = 0.0;
+  /// `force_tie_break`: with alpha = 0, solve with alpha = this * beta (see
+  /// optimization::with_force_tie_break); 0 (default) solves the file's weights exactly.
+  double force_tie_break = 0.0;
   RegionsSection regions;
   optimization::MultiStartOptions multistart;
 };
