@@ -152,12 +152,16 @@ if(WRENCH_BALANCING_BUILD_CLI)
   add_subdirectory(src/cli)
 endif()
 
+# Before the examples: each example is also a test, which needs testing enabled first.
+if(WRENCH_BALANCING_BUILD_TESTS)
+  enable_testing()
+endif()
+
 if(WRENCH_BALANCING_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
 
 if(WRENCH_BALANCING_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 

@@ -1,13 +1,11 @@
 # OMPL's idea: install the package into a temporary prefix and build a small consumer project
 # against it with find_package(wrench_balancing 0.1 REQUIRED).
-if(NOT WRENCH_BALANCING_INSTALL)
+# The packaging is the same whatever the compiler flags, so it is checked once, in the
+# unsanitized builds (about a minute: an install and two consumer projects).
+if(NOT WRENCH_BALANCING_INSTALL OR WRENCH_BALANCING_SANITIZE)
   return()
 endif()
-# A sanitized build installs an instrumented archive: the consumer must link the same runtimes.
 set(consumer_flags "")
-if(WRENCH_BALANCING_SANITIZE)
-  set(consumer_flags "-fsanitize=address,undefined")
-endif()
 add_test(NAME cmake_export.InstallAndConsume
   COMMAND ${CMAKE_COMMAND}
     -DBUILD_DIR=${PROJECT_BINARY_DIR}
