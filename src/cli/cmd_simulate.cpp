@@ -29,7 +29,7 @@ name: demo
 description: the paper's tray with a mug and a box; an apple is added at t = 12 s
 tray: {size: [0.30, 0.20], thickness: 0.002, mass: 0.186}
 objects:
-  - {name: mug, mass: 0.150, height: 0.09, box: {centre: [0.06, 0.07], size: [0.08, 0.08]}}
+  - {name: mug, mass: 0.150, height: 0.09, box: {centre: [0.06, 0.055], size: [0.08, 0.08]}}
   - {name: box, mass: 0.060, height: 0.04, box: {centre: [-0.03, -0.06], size: [0.06, 0.04]}}
 balancing:
   alpha: 10

@@ -41,7 +41,9 @@ int main(int argc, char** argv) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "internal error: " << e.what() << "\n";
+    std::cerr << "internal error (a bug in wrench_balancing, not in your input; please report "
+                 "it with the command line): "
+              << e.what() << "\n";
     return 1;
   }
   return 0;

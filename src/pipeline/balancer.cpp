@@ -1,7 +1,9 @@
 #include <wrench_balancing/pipeline/balancer.hpp>
 
 #include <algorithm>
+#include <exception>
 #include <cmath>
+#include <string>
 
 #include <wrench_balancing/core/assert.hpp>
 #include <wrench_balancing/core/small_matrix.hpp>
@@ -298,6 +300,13 @@ bool Balancer::check_safety(Time now) {
 // Feeds the COM estimator with this tick's measurement and reacts to a detected load change.
 void Balancer::update_estimate(bool usable, Time now) {
   if (!usable || state_ == BalancerState::kExecuting || state_ == BalancerState::kAborted) return;
+  // Each pair of F/T samples is one measurement: a sensor slower than the tick would otherwise
+  // feed the same sample again and again as if it were new, and the covariance would claim a
+  // precision the data do not have. A pair is new when both sensors' samples are.
+  for (int i = 0; i < 2; ++i) {
+    if (!(samples_[k(i)].stamp > fed_stamp_[k(i)])) return;
+  }
+  for (int i = 0; i < 2; ++i) fed_stamp_[k(i)] = samples_[k(i)].stamp;
   const estimation::ComEstimatorResult r = estimator_.update(grasp_measurement(), now);
   if (r.change_detected) {
     log_.record(now, EventKind::kComChange, "load change detected");
@@ -448,7 +457,19 @@ void Balancer::do_planning(Time now) {
   report_.com_covariance = request.com_covariance;
   report_.start_grasps = request.grasps;
   const auto wall_start = std::chrono::steady_clock::now();
-  plan_ = planner_.plan(request);
+  // The planner reports failures as a status; an exception out of it is a bug (or memory
+  // exhaustion). It must not escape the control tick: nothing moves, and the reason says so.
+  try {
+    plan_ = planner_.plan(request);
+  } catch (const std::exception& e) {
+    plan_ = std::make_unique<BalancePlan>();  // keeps the message for the caller
+    plan_->status = Status::kInternalError;
+    plan_->message = std::string("internal error in the planner (a bug): ") + e.what();
+    constexpr std::string_view why = "internal error in the planner (a bug)";
+    log_.record(now, EventKind::kPlanRejected, why);
+    finish(BalanceOutcome::kPlanRejected, why, now);
+    return;
+  }
   report_.plan_time_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall_start)
           .count();

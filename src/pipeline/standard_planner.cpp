@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
-#include <exception>
+#include <stdexcept>
 
 #include <wrench_balancing/model/wrench_model.hpp>
 
@@ -105,7 +105,7 @@ std::unique_ptr<BalancePlan> StandardPlanner::plan(const PlanRequest& request) {
     multistart.initial = optimization::GraspPair{request.grasps[0].p_T, request.grasps[1].p_T};
     try {
       last_opt_ = optimization::solve_global(problem, multistart, config_.solver);
-    } catch (const std::exception& e) {
+    } catch (const std::invalid_argument& e) {  // bad input only: other errors are bugs
       return fail(Status::kInvalidInput, std::string("optimiser: ") + e.what());
     }
     plan->optimize_ms = ms_since(t0);
@@ -163,7 +163,7 @@ std::unique_ptr<BalancePlan> StandardPlanner::plan(const PlanRequest& request) {
     try {
       m = motion::plan_sliding_motion(yumi_, static_cast<planning::Arm>(arm), path, request.X_BT,
                                       config_.tray.thickness, request.q[k(arm)], config_.motion);
-    } catch (const std::exception& e) {
+    } catch (const std::invalid_argument& e) {  // bad input only: other errors are bugs
       return fail(Status::kInvalidInput, std::string("motion: ") + e.what());
     }
     if (m.status == Status::kOk) order.push_back(&m);
@@ -187,7 +187,7 @@ std::unique_ptr<BalancePlan> StandardPlanner::plan(const PlanRequest& request) {
   // 4. Execution plan.
   try {
     plan->execution = motion::build_execution_plan(order, config_.gripper, config_.grip);
-  } catch (const std::exception& e) {
+  } catch (const std::invalid_argument& e) {  // bad input only: other errors are bugs
     return fail(Status::kInvalidInput, std::string("execution plan: ") + e.what());
   }
   plan->status = Status::kOk;

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <fstream>
 #include <initializer_list>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -292,11 +293,26 @@ void parse_gripper(const Reader& r, const YAML::Node& n, const std::string& path
   }
 }
 
+// An object must stand on the tray: every corner of its footprint inside the outline (the tray
+// section is read before the objects).
+void check_on_tray(const Reader& r, const YAML::Node& n, const std::string& path,
+                   const model::PlacedObject& o, const model::TrayModel& tray) {
+  for (const Vector2& v : o.footprint.vertices()) {
+    if (!tray.outline.contains(v)) {
+      std::ostringstream m;
+      m << "object '" << o.name << "' does not lie on the tray: its footprint corner (" << v.x()
+        << ", " << v.y() << ") m is outside the tray outline";
+      r.fail(n, path, m.str());
+    }
+  }
+}
+
 void parse_objects(const Reader& r, const YAML::Node& n, const std::string& path, Scenario& s) {
   r.expect_sequence(n, path);
   std::set<std::string> names;
   for (std::size_t i = 0; i < n.size(); ++i) {
     model::PlacedObject o = parse_object(r, n[i], Reader::index(path, i));
+    check_on_tray(r, n[i], Reader::index(path, i), o, s.tray);
     if (!names.insert(o.name).second) {
       r.fail(n[i]["name"], Reader::join(Reader::index(path, i), "name"),
              "duplicate object name '" + o.name + "'");
@@ -528,7 +544,8 @@ void parse_robot(const Reader& r, const YAML::Node& n, const std::string& path, 
 }
 
 void parse_simulation(const Reader& r, const YAML::Node& n, const std::string& path, Scenario& s) {
-  r.check_keys(n, path, {"seed", "duration_s", "events", "force_noise", "torque_noise"});
+  r.check_keys(n, path,
+               {"seed", "duration_s", "events", "force_noise", "torque_noise", "grasp_stiffness"});
   SimulationSection& sim = s.simulation;
   if (n["seed"]) {
     sim.seed = static_cast<std::uint32_t>(
@@ -540,6 +557,23 @@ void parse_simulation(const Reader& r, const YAML::Node& n, const std::string& p
   }
   if (n["torque_noise"]) {
     sim.torque_noise = r.non_negative(n["torque_noise"], Reader::join(path, "torque_noise"));
+  }
+  if (n["grasp_stiffness"]) {
+    const std::string gp = Reader::join(path, "grasp_stiffness");
+    r.expect_sequence(n["grasp_stiffness"], gp);
+    if (n["grasp_stiffness"].size() != 2) {
+      r.fail(n["grasp_stiffness"], gp, "needs two entries, grasp 1 then grasp 2");
+    }
+    for (std::size_t i = 0; i < 2; ++i) {
+      const YAML::Node k = n["grasp_stiffness"][i];
+      const std::string p = Reader::index(gp, i);
+      r.check_keys(k, p, {"translational", "rotational"});
+      model::GraspStiffness& g = sim.grasp_stiffness[i];
+      if (k["translational"]) {
+        g.translational = r.positive(k["translational"], Reader::join(p, "translational"));
+      }
+      if (k["rotational"]) g.rotational = r.positive(k["rotational"], Reader::join(p, "rotational"));
+    }
   }
   if (n["events"]) {
     const std::string ep = Reader::join(path, "events");
@@ -554,7 +588,10 @@ void parse_simulation(const Reader& r, const YAML::Node& n, const std::string& p
       if (static_cast<bool>(e["add"]) == static_cast<bool>(e["remove"])) {
         r.fail(e, p, "needs exactly one of 'add' (an object) and 'remove' (an object name)");
       }
-      if (e["add"]) event.add = parse_object(r, e["add"], Reader::join(p, "add"));
+      if (e["add"]) {
+        event.add = parse_object(r, e["add"], Reader::join(p, "add"));
+        check_on_tray(r, e["add"], Reader::join(p, "add"), *event.add, s.tray);
+      }
       if (e["remove"]) event.remove = r.string(e["remove"], Reader::join(p, "remove"));
       sim.events.push_back(std::move(event));
     }
@@ -598,11 +635,36 @@ constexpr Section kSections[] = {
     {"simulation", parse_simulation, false},
 };
 
+// YAML leaves a key given twice to the reader, and yaml-cpp would silently use one of them:
+// refuse it anywhere in the file.
+void check_duplicate_keys(const Reader& r, const YAML::Node& node, const std::string& path) {
+  if (node.IsMap()) {
+    std::map<std::string, int> seen;  // key -> line
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      const std::string key = it->first.IsScalar() ? it->first.Scalar() : "";
+      const std::string where = path.empty() ? key : Reader::join(path, key);
+      if (!key.empty()) {
+        const auto [previous, inserted] = seen.emplace(key, it->first.Mark().line + 1);
+        if (!inserted) {
+          r.fail(it->first, where,
+                 "duplicate key (first given at line " + std::to_string(previous->second) + ")");
+        }
+      }
+      check_duplicate_keys(r, it->second, where);
+    }
+  } else if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      check_duplicate_keys(r, node[i], Reader::index(path, i));
+    }
+  }
+}
+
 Scenario parse_root(const YAML::Node& root, const std::string& source) {
   const Reader r(source);
   Scenario s;
   s.source = source;
   if (!root.IsMap()) r.fail(root, "", "a scenario is a mapping with at least a 'tray' section");
+  check_duplicate_keys(r, root, "");
   for (auto it = root.begin(); it != root.end(); ++it) {
     const std::string key = it->first.Scalar();
     const auto* section = std::find_if(std::begin(kSections), std::end(kSections),

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include <wrench_balancing/core/angles.hpp>
 #include <wrench_balancing/mock/mock_cell.hpp>
@@ -40,6 +43,7 @@ backend::SimCellConfig cell_config_from(const scenario::Scenario& s,
   }
   c.force_noise = s.simulation.force_noise;
   c.torque_noise = s.simulation.torque_noise;
+  c.grasp_stiffness = s.simulation.grasp_stiffness;
   c.seed = s.simulation.seed;
   c.payload = {limits, limits};
   for (auto& tool : c.tools) tool.mass = s.gripper.mass;
@@ -51,6 +55,9 @@ pipeline::StandardPlannerConfig planner_config_from(const scenario::Scenario& s,
   pipeline::StandardPlannerConfig p;
   p.tray = s.tray;
   p.gripper = s.gripper;
+  // The objects on the tray at the start are DMG obstacles for every plan (objects put down
+  // later by scripted events are not: the planner knows only what the scenario says is there).
+  p.known_objects = s.objects;
   p.weights = s.balancing.weights;
   p.torque_tie_break = s.balancing.torque_tie_break;
   p.force_tie_break = s.balancing.force_tie_break;
@@ -112,8 +119,44 @@ model::ArmLoadLimits arm_load_limits(const scenario::Scenario& s) {
   return limits;
 }
 
+namespace {
+
+// Refuses, before anything moves, a load that the two arms cannot carry at any grasp: together
+// they carry at most twice one arm's force limit, whatever the split. Checked for the load at
+// the start and after every scripted event.
+void check_carriable(const scenario::Scenario& s, const model::ArmLoadLimits& limits) {
+  const double capacity = 2.0 * limits.max_force;
+  auto check = [&](const model::TrayLoad& load, const std::string& when) {
+    const double weight = load.f_com.norm();
+    if (weight > capacity) {
+      std::ostringstream m;
+      m << "the load " << when << " weighs " << weight << " N (" << load.mass
+        << " kg); two arms carry at most 2 x " << limits.max_force << " N = " << capacity
+        << " N at any grasp (robot.payload_kg less the gripper's mass, per arm)";
+      throw_invalid_argument(s.source, m.str());
+    }
+  };
+  check(s.resolved_load(), "at the start");
+  if (s.load.com) return;  // an explicit load does not change with the events
+  std::vector<model::PlacedObject> objects = s.objects;
+  for (const scenario::SimulationEvent& e : s.simulation.events) {
+    if (e.add) objects.push_back(*e.add);
+    if (e.remove) {
+      objects.erase(std::remove_if(objects.begin(), objects.end(),
+                                   [&](const model::PlacedObject& o) { return o.name == *e.remove; }),
+                    objects.end());
+    }
+    std::ostringstream when;
+    when << "at t = " << e.t << " s";
+    check(model::combined_load(s.tray, objects), when.str());
+  }
+}
+
+}  // namespace
+
 RunConfiguration configure(const scenario::Scenario& s) {
   const model::ArmLoadLimits limits = arm_load_limits(s);
+  check_carriable(s, limits);
   RunConfiguration r;
   r.cell = cell_config_from(s, limits);
   r.planner = planner_config_from(s, limits);

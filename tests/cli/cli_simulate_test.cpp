@@ -49,5 +49,35 @@ TEST(CliSimulate, RunsAnExampleScenarioAndWritesWellFormedPictures) {
   EXPECT_EQ(trace.rfind("t_s,", 0), 0u) << trace.substr(0, 80);
 }
 
+TEST(CliSimulate, TheDefaultDemoBalancesAndNoticesTheApple) {
+  // What `scripts/demo` runs: no scenario file. Balanced at the start; the apple put down at
+  // 12 s is noticed without being asked and balanced again; the tray is never dropped.
+  const std::string out_dir = ::testing::TempDir() + "simulate_demo";
+  const auto run = run_cli({"simulate", "--json", "--out", out_dir});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto json = nlohmann::json::parse(run.out);
+  EXPECT_EQ(json["outcome"].get<std::string>(), "balanced");
+  EXPECT_FALSE(json["dropped"].get<bool>());
+  ASSERT_EQ(json["requests"].size(), 2u) << run.out;
+  EXPECT_EQ(json["requests"][0]["outcome"].get<std::string>(), "balanced");
+  EXPECT_EQ(json["requests"][1]["outcome"].get<std::string>(), "balanced");
+  EXPECT_GT(json["requests"][1]["request_time_s"].get<double>(), 12.0);
+  EXPECT_LT(json["requests"][1]["request_time_s"].get<double>(), 13.0);
+  EXPECT_LT(json["final_torque_error_nm"].get<double>(), 0.01);
+}
+
+TEST(CliSimulate, ALoadTheArmsCannotCarryIsRefusedBeforeAnythingMoves) {
+  // 1.2 kg on the tray: 13.6 N with the tray, more than 2 x (0.5 - 0.23) kg x g = 5.3 N.
+  const std::string path = ::testing::TempDir() + "too_heavy.yaml";
+  std::ofstream(path) << "tray: {}\n"
+                         "objects:\n"
+                         "  - {name: anvil, mass: 1.2, box: {centre: [0, 0], size: [0.05, 0.05]}}\n";
+  const auto run = run_cli({"simulate", "--scenario", path, "--json"});
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  EXPECT_NE(run.err.find("the load at the start weighs 13.5"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("5.29"), std::string::npos) << run.err;
+  EXPECT_TRUE(run.out.empty()) << run.out;
+}
+
 }  // namespace
 }  // namespace wrench_balancing

@@ -12,7 +12,7 @@ using pipeline::EventKind;
 constexpr const char* kScenario = R"(
 tray: {size: [0.30, 0.20], thickness: 0.002, mass: 0.186}
 objects:
-  - {name: mug, mass: 0.150, height: 0.09, box: {centre: [0.06, 0.07], size: [0.08, 0.08]}}
+  - {name: mug, mass: 0.150, height: 0.09, box: {centre: [0.06, 0.055], size: [0.08, 0.08]}}
 balancing: {alpha: 10, beta: 100, regions: {preset: sides, exclude_edges: [0]}}
 estimation: {observation_noise: 0.0001, process_noise: 0.00000001}
 simulation:

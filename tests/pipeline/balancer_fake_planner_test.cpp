@@ -4,6 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
+#include <stdexcept>
+
 #include <wrench_balancing/mock/mock_cell.hpp>
 
 namespace wrench_balancing::pipeline {
@@ -11,11 +15,12 @@ namespace {
 
 class FakePlanner : public BalancePlanner {
  public:
-  enum class Answer { kFail, kOverload, kNoImprovement };
+  enum class Answer { kFail, kOverload, kNoImprovement, kThrow };
   explicit FakePlanner(Answer a) : answer_(a) {}
   std::unique_ptr<BalancePlan> plan(const PlanRequest& request) override {
     ++calls;
     last_request = request;
+    if (answer_ == Answer::kThrow) throw std::logic_error("fake: broken invariant");
     auto plan = std::make_unique<BalancePlan>();
     plan->targets = request.grasps;
     plan->execution.status = Status::kOk;
@@ -89,6 +94,40 @@ TEST(Balancer, APlanThatFailsACheckIsNeverExecuted) {
     EXPECT_LT((q1[0] - q0[0]).cwiseAbs().maxCoeff(), 1e-9);
     EXPECT_LT((q1[1] - q0[1]).cwiseAbs().maxCoeff(), 1e-9);
     EXPECT_FALSE(rig.sim.truth().dropped);
+  }
+}
+
+TEST(Balancer, AnExceptionFromThePlannerIsAnInternalErrorAndNothingMoves) {
+  Rig rig(off_centre_cell(), FakePlanner::Answer::kThrow);
+  const auto q0 = rig.sim.joint_positions();
+  rig.balancer->request_balance();
+  EXPECT_NO_THROW(rig.balancer->run_until(5.0));
+  EXPECT_EQ(rig.planner.calls, 1);
+  EXPECT_EQ(rig.balancer->report().outcome, BalanceOutcome::kPlanRejected);
+  EXPECT_EQ(rig.balancer->report().reason, "internal error in the planner (a bug)");
+  ASSERT_NE(rig.balancer->last_plan(), nullptr);
+  EXPECT_EQ(rig.balancer->last_plan()->status, Status::kInternalError);
+  EXPECT_NE(rig.balancer->last_plan()->message.find("fake: broken invariant"), std::string::npos);
+  EXPECT_EQ(rig.balancer->log().count(EventKind::kStepStarted), 0u);
+  const auto q1 = rig.sim.joint_positions();
+  EXPECT_LT((q1[0] - q0[0]).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+TEST(Balancer, EachForceTorqueSampleIsOneMeasurement) {
+  // A 100 Hz sensor under the 250 Hz control tick: the filter sees each sample once, not the
+  // same sample two or three times as if it were new (which would make it overconfident).
+  for (double rate : {100.0, 1000.0}) {
+    backend::SimCellConfig c = off_centre_cell();
+    c.sensor_rate = rate;
+    Rig rig(c, FakePlanner::Answer::kFail);
+    rig.balancer->request_balance();
+    rig.balancer->run_until(2.0);
+    const auto& filter = rig.balancer->estimator().filter();
+    const std::uint64_t fed =
+        filter.accepted() + filter.count(estimation::ComUpdateStatus::kInnovationGate);
+    const double expected = std::min(rate, 250.0) * 2.0;  // at most one per tick
+    EXPECT_LE(static_cast<double>(fed), expected + 2.0) << rate << " Hz";
+    EXPECT_GE(static_cast<double>(fed), 0.8 * expected) << rate << " Hz";
   }
 }
 

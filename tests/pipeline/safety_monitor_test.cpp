@@ -41,6 +41,61 @@ TEST(SafetyMonitor, ForceAndTorqueLimitsNameArmValueAndLimit) {
   EXPECT_EQ(v.arm, 0);
 }
 
+// Fail closed: a limit that is NaN, infinite, zero or negative is refused when the monitor is
+// built, naming the field, because a NaN limit would make `value > limit` false for ever.
+TEST(SafetyMonitor, EveryBadLimitIsRefusedByName) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  struct Case {
+    const char* field;
+    void (*set)(SafetyLimits&, double);
+  };
+  const Case cases[] = {
+      {"SafetyLimits.arms[0]: max_force", [](SafetyLimits& l, double v) { l.arms[0].max_force = v; }},
+      {"SafetyLimits.arms[1]: max_torque",
+       [](SafetyLimits& l, double v) { l.arms[1].max_torque = v; }},
+      {"max_wrench_age", [](SafetyLimits& l, double v) { l.max_wrench_age = v; }},
+      {"max_pose_age", [](SafetyLimits& l, double v) { l.max_pose_age = v; }},
+      {"max_joint_state_age", [](SafetyLimits& l, double v) { l.max_joint_state_age = v; }},
+  };
+  for (const Case& c : cases) {
+    for (double bad : {nan, inf, 0.0, -1.0}) {
+      SafetyLimits limits;
+      c.set(limits, bad);
+      try {
+        const SafetyMonitor monitor(limits);
+        ADD_FAILURE() << c.field << " = " << bad << " was accepted";
+      } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find(c.field), std::string::npos) << e.what();
+      }
+    }
+  }
+}
+
+// A NaN or infinite reading breaks a rule: it never passes as "below the limit".
+TEST(SafetyMonitor, NaNOrInfiniteReadingsStop) {
+  const SafetyMonitor monitor;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  for (double bad : {nan, inf}) {
+    SafetyInputs in = nominal();
+    in.load[1].force().z() = bad;
+    EXPECT_EQ(monitor.check(in).rule, SafetyRule::kNonFinite);
+    in = nominal();
+    in.load[0].torque().y() = bad;
+    EXPECT_EQ(monitor.check(in).rule, SafetyRule::kNonFinite);
+    in = nominal();
+    in.now = bad;  // every age becomes NaN or infinite
+    EXPECT_FALSE(monitor.check(in).ok());
+    in = nominal();
+    in.joint_stamp[0] = bad;
+    EXPECT_EQ(monitor.check(in).rule, SafetyRule::kStaleJointState);
+    in = nominal();
+    in.tray_pose_stamp = bad;
+    EXPECT_EQ(monitor.check(in).rule, SafetyRule::kStaleTrayPose);
+  }
+}
+
 TEST(SafetyMonitor, StaleMissingFaultyAndNonFiniteData) {
   const SafetyMonitor monitor;
   SafetyInputs in = nominal();

@@ -15,6 +15,7 @@
 
 #include <array>
 #include <chrono>
+#include <limits>
 #include <memory>
 #include <string_view>
 
@@ -250,6 +251,9 @@ class Balancer {
   std::array<robot::JointState, 2> joints_{};
   std::array<robot::GripperState, 2> grippers_{};
   std::array<robot::WrenchSample, 2> samples_{};
+  /// Stamps of the last samples fed to the estimator (each sample is fed once).
+  std::array<robot::Time, 2> fed_stamp_{-std::numeric_limits<double>::infinity(),
+                                        -std::numeric_limits<double>::infinity()};
   robot::TrayPoseSample tray_pose_;
   bool data_valid_ = false;
   robot::Time invalid_since_ = -1.0;

@@ -2,12 +2,16 @@
 /// @file
 /// The safety monitor the Balancer runs on every control tick: per-arm force and torque limits
 /// on the load each arm carries, data freshness and finiteness. Real-time: noexcept, no
-/// allocation. It judges; the Balancer acts (stops the moving arm and holds).
+/// allocation. It judges; the Balancer acts (stops the moving arm and holds). It fails closed:
+/// its limits are validated when it is built, and every rule is written so that a NaN reading
+/// or limit breaks it (`!(value <= limit)`), never passes it.
 
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <string>
 #include <string_view>
+#include <utility>
 
 #include <wrench_balancing/core/wrench.hpp>
 #include <wrench_balancing/model/payload.hpp>
@@ -20,6 +24,21 @@ struct SafetyLimits {
   double max_wrench_age = 0.050;       ///< a wrench older than this is stale [s]
   double max_pose_age = 1.0;           ///< a tray pose older than this is stale [s]
   double max_joint_state_age = 0.050;  ///< [s]
+
+  /// Throws std::invalid_argument naming the field unless every limit is positive and finite.
+  void validate() const {
+    for (std::size_t i = 0; i < 2; ++i) {
+      arms[i].validate("SafetyLimits.arms[" + std::to_string(i) + "]");
+    }
+    const std::pair<const char*, double> ages[] = {{"max_wrench_age", max_wrench_age},
+                                                   {"max_pose_age", max_pose_age},
+                                                   {"max_joint_state_age", max_joint_state_age}};
+    for (const auto& [field, value] : ages) {
+      if (!(value > 0.0) || !std::isfinite(value)) {
+        throw_invalid_argument("SafetyLimits", field, value, "must be positive and finite [s]");
+      }
+    }
+  }
 };
 
 enum class SafetyRule : std::uint8_t {
@@ -79,7 +98,8 @@ struct SafetyInputs {
 
 class SafetyMonitor {
  public:
-  explicit SafetyMonitor(const SafetyLimits& limits = {}) noexcept : limits_(limits) {}
+  /// Throws std::invalid_argument for invalid limits (SafetyLimits::validate).
+  explicit SafetyMonitor(const SafetyLimits& limits = {}) : limits_(limits) { limits_.validate(); }
 
   const SafetyLimits& limits() const noexcept { return limits_; }
 
@@ -99,22 +119,22 @@ class SafetyMonitor {
         return {SafetyRule::kStaleWrench, i, wrench_age, limits_.max_wrench_age};
       }
       const double joint_age = in.now - in.joint_stamp[k];
-      if (!(joint_age <= limits_.max_joint_state_age)) {
+      if (!std::isfinite(joint_age) || !(joint_age <= limits_.max_joint_state_age)) {
         return {SafetyRule::kStaleJointState, i, joint_age, limits_.max_joint_state_age};
       }
     }
     const double pose_age = in.now - in.tray_pose_stamp;
-    if (!in.tray_pose_valid || !(pose_age <= limits_.max_pose_age)) {
+    if (!in.tray_pose_valid || !std::isfinite(pose_age) || !(pose_age <= limits_.max_pose_age)) {
       return {SafetyRule::kStaleTrayPose, -1, pose_age, limits_.max_pose_age};
     }
     for (int i = 0; i < 2; ++i) {
       const auto k = static_cast<std::size_t>(i);
       const double f = in.load[k].force().norm();
-      if (f > limits_.arms[k].max_force) {
+      if (!(f <= limits_.arms[k].max_force)) {
         return {SafetyRule::kForceLimit, i, f, limits_.arms[k].max_force};
       }
       const double tau = in.load[k].torque().norm();
-      if (tau > limits_.arms[k].max_torque) {
+      if (!(tau <= limits_.arms[k].max_torque)) {
         return {SafetyRule::kTorqueLimit, i, tau, limits_.arms[k].max_torque};
       }
     }

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include <wrench_balancing/core/types.hpp>
+#include <wrench_balancing/model/grasp_statics.hpp>
 #include <wrench_balancing/model/gripper.hpp>
 #include <wrench_balancing/model/polygon.hpp>
 #include <wrench_balancing/model/tray.hpp>
@@ -144,6 +145,9 @@ struct SimulationSection {
   std::vector<SimulationEvent> events;
   double force_noise = 0.0;   ///< F/T force noise standard deviation [N]
   double torque_noise = 0.0;  ///< F/T torque noise standard deviation [N m]
+  /// Compliance of grasp 1 and grasp 2, which splits the load's moment between the arms on the
+  /// mock (model/grasp_statics.hpp). Equal by default: an even split.
+  std::array<model::GraspStiffness, 2> grasp_stiffness{};
 };
 
 /// A whole scenario file.
