@@ -20,12 +20,4 @@ SimCellConfig SimCellConfig::paper_cell() {
   return c;
 }
 
-motion::GraspIkResult joints_at_grasp(const motion::YumiModel& yumi, planning::Arm arm,
-                                      const planning::ContactWaypoint& grasp,
-                                      const RigidTransform& X_BT, double tray_thickness) {
-  const auto& chain = yumi.chain(arm);
-  const motion::JointVector seed = 0.5 * (chain.lower_limits() + chain.upper_limits());
-  return motion::solve_grasp_ik(yumi, arm, grasp, X_BT, tray_thickness, seed);
-}
-
 }  // namespace wrench_balancing::backend

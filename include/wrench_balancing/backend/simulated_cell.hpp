@@ -156,9 +156,14 @@ struct CellTruth {
 /// The joints that put `arm` on `grasp` with the tray at X_BT: IK (both flips) nearest the middle
 /// of the joint ranges. Both simulated cells place their arms this way at the start, and
 /// `wrench_balancing plan` uses it for the arms' start joints.
-motion::GraspIkResult joints_at_grasp(const motion::YumiModel& yumi, planning::Arm arm,
-                                      const planning::ContactWaypoint& grasp,
-                                      const RigidTransform& X_BT, double tray_thickness);
+/// Inline (not compiled into the sim library) so that the optional MuJoCo library can use it.
+inline motion::GraspIkResult joints_at_grasp(const motion::YumiModel& yumi, planning::Arm arm,
+                                             const planning::ContactWaypoint& grasp,
+                                             const RigidTransform& X_BT, double tray_thickness) {
+  const auto& chain = yumi.chain(arm);
+  const motion::JointVector seed = 0.5 * (chain.lower_limits() + chain.upper_limits());
+  return motion::solve_grasp_ik(yumi, arm, grasp, X_BT, tray_thickness, seed);
+}
 
 /// A simulated cell on simulated time: owns every component; cell() hands out the interfaces.
 class SimulatedCell {

@@ -1,0 +1,88 @@
+#pragma once
+/// @file
+/// The MuJoCo physics backend (docs/mujoco.md): the paper's cell simulated with contact physics.
+/// The tray is a free rigid body pinched by two parallel grippers; each gripper hangs below its
+/// wrist F/T sensor, and the sensor's reading is measured by MuJoCo (a force/torque sensor at
+/// the sensor frame), never computed from the wrench model. The readings then pass through the
+/// same sensor model as the mock's (bias, noise, 1 kHz stamps, faults), and the camera reports
+/// the simulated tray body's pose with the mock's noise and rate.
+///
+/// The arms are kinematic: each arm's joints follow their references with the mock's
+/// first-order lag, and a mocap body follows the forward kinematics of its wrist sensor frame;
+/// the gripper is a free body welded to it, so it moves with real velocities and its fingers
+/// rub on the tray. Each gripper's lower finger is rigid, the upper one slides on a joint pushed
+/// by a force actuator carrying the grip force.
+///
+/// MuJoCo's headers stay inside src/mujoco (pimpl).
+
+#include <array>
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include <wrench_balancing/backend/simulated_cell.hpp>
+#include <wrench_balancing/motion/yumi_model.hpp>
+#include <wrench_balancing/robot/interfaces.hpp>
+
+namespace wrench_balancing::mujoco {
+
+/// Physics settings of the MuJoCo cell (the SimCellConfig fields are shared with the mock).
+struct MujocoOptions {
+  double timestep = 0.001;  ///< physics step [s]; must divide SimCellConfig::physics_dt
+  /// Sliding friction coefficient between a finger pad and the tray.
+  double pad_friction = 0.15;
+  /// Torsional friction of a pad contact [m]: the largest torque about the contact normal per
+  /// newton of normal force (MuJoCo condim 4, "soft fingers").
+  double pad_torsional_friction = 0.01;
+  /// Contact softness (MuJoCo solref time constant [s]); must be >= 2 * timestep.
+  double contact_time_constant = 0.004;
+  /// Mass of each upper (moving) finger [kg]; part of the tool mass of SimCellConfig::tools.
+  double finger_mass = 0.02;
+  /// Mass of the sensor housing between the arm's flange and the sensor [kg] (not measured).
+  double housing_mass = 0.05;
+  /// The tray settles in the grasps this long before t = 0 [s].
+  double settle_time = 0.3;
+  /// Time constant of the low-pass filter on the measured grasp wrench the payload limits are
+  /// checked against [s] (contact forces ring for a few ms after each impact).
+  double load_filter_time_constant = 0.05;
+  /// The tray has fallen when its origin is this far from where the grasps hold it [m].
+  double fall_distance = 0.03;
+};
+
+/// The MuJoCo cell. Owns the MuJoCo model and data; cell() hands out the interfaces.
+class MujocoCell final : public backend::SimulatedCell {
+ public:
+  /// Builds the MJCF model from `config` and settles the tray in the grasps. Throws
+  /// std::invalid_argument for an invalid configuration (naming the field), std::runtime_error
+  /// when MuJoCo rejects the generated model.
+  explicit MujocoCell(const backend::SimCellConfig& config, const MujocoOptions& options = {});
+  ~MujocoCell() override;
+  MujocoCell(const MujocoCell&) = delete;
+  MujocoCell& operator=(const MujocoCell&) = delete;
+
+  robot::Cell cell() override;
+  void advance_to(robot::Time t) override;
+  robot::Time now() const noexcept override;
+  const backend::CellTruth& truth() const noexcept override;
+  const backend::SimCellConfig& config() const noexcept override;
+  std::array<robot::JointVector, 2> joint_positions() const override;
+  std::string_view backend_name() const noexcept override { return "mujoco"; }
+
+  const motion::YumiModel& yumi() const noexcept;
+  const MujocoOptions& options() const noexcept;
+  /// The generated MJCF (for people and docs).
+  const std::string& mjcf() const noexcept;
+  /// Pose of the simulated tray body (frame T) in the base frame.
+  RigidTransform tray_pose() const;
+  /// Raw MuJoCo force/torque sensor reading of `arm` in the sensor frame, as the wrench the tool
+  /// exerts on the sensor (kLoadOnSensor), before bias and noise.
+  Wrench measured_wrench(int arm) const;
+  /// Physics steps taken so far (settling included).
+  long physics_steps() const noexcept;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace wrench_balancing::mujoco

@@ -1,0 +1,57 @@
+#pragma once
+/// @file
+/// Generates the MJCF model of a simulated cell (docs/mujoco.md, "The model"). Private to
+/// src/mujoco: the names below are how mujoco_cell.cpp finds the model's parts.
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include <wrench_balancing/backend/simulated_cell.hpp>
+#include <wrench_balancing/mujoco/mujoco_cell.hpp>
+
+namespace wrench_balancing::mujoco::mjcf {
+
+/// Where one gripper starts and how its fingers lie on the tray.
+struct GripperPlacement {
+  RigidTransform X_BS = RigidTransform::Identity();  ///< wrist sensor frame S in the base
+  RigidTransform X_SG = RigidTransform::Identity();  ///< TCP (frame G) in S
+  /// +1 when the upper finger (on the tray's top face) lies along +x_G, -1 along -x_G.
+  double upper_side = 1.0;
+};
+
+/// Half thickness of a finger pad along the closing axis [m].
+double pad_half_thickness(const model::GripperModel& gripper);
+/// Half length of a finger pad along the approach axis z_G, centred on the TCP [m].
+inline constexpr double kPadHalfDepth = 0.006;
+
+/// Names of the model's parts; `arm` is 0 or 1, `k` an object slot.
+std::string flange_body(int arm);
+std::string housing_body(int arm);
+std::string tool_body(int arm);
+std::string finger_body(int arm);
+std::string lower_pad_geom(int arm);
+std::string upper_pad_geom(int arm);
+std::string finger_geom(int arm);
+std::string finger_joint(int arm);
+std::string grip_actuator(int arm);
+std::string force_sensor(int arm);
+std::string torque_sensor(int arm);
+std::string object_body(std::size_t k);
+std::string object_geom(std::size_t k);
+inline constexpr const char* kTrayBody = "tray";
+inline constexpr const char* kTrayGeom = "tray_plate";
+
+/// Collision groups (contype / conaffinity bits): pads touch the tray and each other; the
+/// fingers' full bodies touch the objects only.
+inline constexpr int kPadGroup = 1;
+inline constexpr int kObjectGroup = 2;
+
+/// The MJCF text: the tray (free body, frame T, objects as parts of it: one slot per object
+/// that is ever on the tray), two grippers welded to mocap flanges, the grip actuators and the
+/// wrist force/torque sensors.
+std::string build(const backend::SimCellConfig& config, const MujocoOptions& options,
+                  const std::array<GripperPlacement, 2>& grippers,
+                  const std::vector<model::PlacedObject>& object_slots);
+
+}  // namespace wrench_balancing::mujoco::mjcf

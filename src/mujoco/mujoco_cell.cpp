@@ -1,0 +1,784 @@
+#include <wrench_balancing/mujoco/mujoco_cell.hpp>
+
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <set>
+#include <stdexcept>
+#include <utility>
+
+#include <wrench_balancing/backend/cell_components.hpp>
+#include <wrench_balancing/core/angles.hpp>
+#include <wrench_balancing/motion/sliding_motion.hpp>
+
+#include "mjcf_builder.hpp"
+
+namespace wrench_balancing::mujoco {
+namespace {
+
+using backend::CellTruth;
+using backend::FaultKind;
+using backend::ObjectEvent;
+using backend::SimCellConfig;
+using backend::SimComponent;
+using robot::ReturnType;
+using robot::Time;
+
+constexpr std::size_t idx(int i) { return static_cast<std::size_t>(i); }
+
+// MuJoCo's default error handler waits for a key press and exits; a library must not. An error
+// inside mj_step is a bug of the generated model (e.g. a stack overflow): report and abort.
+[[noreturn]] void on_mujoco_error(const char* message) {
+  std::fprintf(stderr, "wrench_balancing::mujoco: MuJoCo error: %s\n", message);
+  std::abort();
+}
+void on_mujoco_warning(const char* message) {
+  std::fprintf(stderr, "wrench_balancing::mujoco: MuJoCo warning: %s\n", message);
+}
+void install_mujoco_handlers() {
+  mju_user_error = on_mujoco_error;
+  mju_user_warning = on_mujoco_warning;
+}
+
+struct ModelDeleter {
+  void operator()(mjModel* m) const noexcept { mj_deleteModel(m); }
+};
+struct DataDeleter {
+  void operator()(mjData* d) const noexcept { mj_deleteData(d); }
+};
+
+// Loads MJCF text through MuJoCo's virtual file system (no file is written).
+mjModel* load_from_string(const std::string& xml) {
+  auto vfs = std::make_unique<mjVFS>();  // about 2 MB: never on the stack
+  mj_defaultVFS(vfs.get());
+  const char* name = "wrench_balancing_cell.xml";
+  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0) {
+    throw std::runtime_error("MujocoCell: the MJCF does not fit MuJoCo's virtual file system");
+  }
+  const int file = mj_findFileVFS(vfs.get(), name);
+  std::memcpy(vfs->filedata[file], xml.data(), xml.size());
+  char error[1000] = "";
+  mjModel* m = mj_loadXML(name, vfs.get(), error, sizeof(error));
+  mj_deleteVFS(vfs.get());
+  if (m == nullptr) {
+    throw std::runtime_error(std::string("MujocoCell: MuJoCo rejected the generated model: ") +
+                             error);
+  }
+  return m;
+}
+
+RigidTransform body_pose(const mjData* d, int body) {
+  RigidTransform X = RigidTransform::Identity();
+  X.translation() = Vector3(d->xpos[3 * body], d->xpos[3 * body + 1], d->xpos[3 * body + 2]);
+  RotationMatrix R;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) R(r, c) = d->xmat[9 * body + 3 * r + c];
+  }
+  X.linear() = R;
+  return X;
+}
+
+// Pose between A (s = 0) and B (s = 1): straight line and slerp.
+RigidTransform interpolate(const RigidTransform& A, const RigidTransform& B, double s) {
+  RigidTransform X = RigidTransform::Identity();
+  X.translation() = (1.0 - s) * A.translation() + s * B.translation();
+  const Eigen::Quaterniond qa(A.linear()), qb(B.linear());
+  X.linear() = qa.slerp(s, qb).toRotationMatrix();
+  return X;
+}
+
+}  // namespace
+
+struct MujocoCell::Impl {
+  struct ArmSim {
+    robot::JointVector q = robot::JointVector::Zero();
+    robot::JointVector qd = robot::JointVector::Zero();
+    robot::JointVector q_ref = robot::JointVector::Zero();
+    robot::JointVector qd_ref = robot::JointVector::Zero();
+    RigidTransform X_BS = RigidTransform::Identity();  // sensor frame from the joints (FK)
+  };
+  struct GripperSim {
+    robot::GripperMode mode = robot::GripperMode::kHolding;
+    double force = 20.0;
+    double target_force = 20.0;
+    Time done_at = -1.0;  // pending request completes then
+    Time requested_at = 0.0;
+    double start_force = 20.0;  // force when the pending request was made
+    /// The force the fingers apply now: it changes linearly while a request is carried out (a
+    /// step change would lock the impact's friction forces into the tray, docs/mujoco.md).
+    double applied_force(Time now) const noexcept {
+      if (done_at < 0.0) return force;
+      const double span = done_at - requested_at;
+      const double s = span > 0.0 ? std::clamp((now - requested_at) / span, 0.0, 1.0) : 1.0;
+      return start_force + s * (target_force - start_force);
+    }
+  };
+  // Model indices of one gripper.
+  struct GripperIds {
+    int flange_mocap = -1, tool = -1, finger = -1;
+    int lower_pad = -1, upper_pad = -1, finger_shape = -1;
+    int finger_qpos = -1, actuator = -1, force_adr = -1, torque_adr = -1;
+  };
+  // One object that is on the tray at some time, and its rigid part of the tray body.
+  struct ObjectSlot {
+    model::PlacedObject placed;        // as placed
+    Vector2 offset = Vector2::Zero();  // moved since (kObjectSlides)
+    int body = -1, geom = -1;
+    bool present = false;
+  };
+  // Per gripper, what the physics measured this step.
+  struct GraspMeasurement {
+    Wrench wrench_T;  // instantaneous, on the gripper about its contact point, in T
+    int tray_contacts = 0;
+  };
+
+  class Arm final : public SimComponent<robot::Arm> {
+   public:
+    Arm(Impl& sim, int i, std::string name) : SimComponent(std::move(name)), sim_(sim), i_(i) {}
+    ReturnType read(robot::JointState& s) noexcept override {
+      if (!active()) return ReturnType::kError;
+      const ArmSim& a = sim_.arms[idx(i_)];
+      s.stamp = sim_.t;
+      s.position = a.q;
+      s.velocity = a.qd;
+      return ReturnType::kOk;
+    }
+    ReturnType write(const robot::JointCommand& c) noexcept override {
+      if (!active()) return ReturnType::kError;
+      const auto& chain = sim_.yumi.chain(static_cast<planning::Arm>(i_));
+      ArmSim& a = sim_.arms[idx(i_)];
+      if (!c.position.allFinite() || !c.velocity.allFinite() || !chain.within_limits(c.position) ||
+          (c.position - a.q).cwiseAbs().maxCoeff() > sim_.config.max_reference_jump) {
+        return ReturnType::kError;
+      }
+      a.q_ref = c.position;
+      a.qd_ref = c.velocity;
+      return ReturnType::kOk;
+    }
+    ReturnType hold() noexcept override {
+      ArmSim& a = sim_.arms[idx(i_)];
+      a.q_ref = a.q;
+      a.qd_ref.setZero();
+      return ReturnType::kOk;
+    }
+
+   private:
+    Impl& sim_;
+    int i_;
+  };
+
+  class Gripper final : public SimComponent<robot::Gripper> {
+   public:
+    Gripper(Impl& sim, int i, std::string name) : SimComponent(std::move(name)), sim_(sim), i_(i) {}
+    ReturnType read(robot::GripperState& s) noexcept override {
+      if (!active()) return ReturnType::kError;
+      const GripperSim& g = sim_.grippers[idx(i_)];
+      s.stamp = sim_.t;
+      s.busy = g.done_at >= 0.0;
+      s.mode = s.busy ? robot::GripperMode::kMoving : g.mode;
+      s.force = g.applied_force(sim_.t);
+      s.width = sim_.finger_opening(i_);
+      return ReturnType::kOk;
+    }
+    ReturnType request_grip(double force) noexcept override { return request(force); }
+    ReturnType request_slide(double force) noexcept override { return request(force); }
+
+   private:
+    ReturnType request(double force) noexcept {
+      if (!active() || !std::isfinite(force) || force < sim_.config.gripper.min_grip_force ||
+          force > sim_.config.gripper.max_grip_force) {
+        return ReturnType::kError;
+      }
+      GripperSim& g = sim_.grippers[idx(i_)];
+      g.start_force = g.applied_force(sim_.t);
+      g.requested_at = sim_.t;
+      g.target_force = force;
+      g.done_at = sim_.t + sim_.config.gripper_latency;
+      return ReturnType::kOk;
+    }
+    Impl& sim_;
+    int i_;
+  };
+
+  class Sensor final : public SimComponent<robot::WrenchSensor> {
+   public:
+    Sensor(Impl& sim, int i, std::string name) : SimComponent(std::move(name)), sim_(sim), i_(i) {}
+    ReturnType read(robot::WrenchSample& s) noexcept override {
+      if (!active()) return ReturnType::kError;
+      s = sim_.sensors[idx(i_)].latest;
+      return ReturnType::kOk;
+    }
+
+   private:
+    Impl& sim_;
+    int i_;
+  };
+
+  class TrayPose final : public SimComponent<robot::TrayPoseSource> {
+   public:
+    explicit TrayPose(Impl& sim) : SimComponent("camera"), sim_(sim) {}
+    ReturnType read(robot::TrayPoseSample& s) noexcept override {
+      if (!active()) return ReturnType::kError;
+      s = sim_.vision.latest;
+      return ReturnType::kOk;
+    }
+
+   private:
+    Impl& sim_;
+  };
+
+  class Clock final : public robot::Clock {
+   public:
+    explicit Clock(MujocoCell& cell) : cell_(cell) {}
+    Time now() const noexcept override { return cell_.now(); }
+    void sleep_until(Time t) override { cell_.advance_to(t); }
+
+   private:
+    MujocoCell& cell_;
+  };
+
+  Impl(const SimCellConfig& c, const MujocoOptions& o)
+      : config(c),
+        options(o),
+        yumi(c.yumi),
+        rng(c.seed),
+        arm_components{Arm(*this, 0, "right arm"), Arm(*this, 1, "left arm")},
+        gripper_components{Gripper(*this, 0, "right gripper"), Gripper(*this, 1, "left gripper")},
+        sensor_components{Sensor(*this, 0, "right F/T sensor"),
+                          Sensor(*this, 1, "left F/T sensor")},
+        tray_pose_component(*this) {}
+
+  SimCellConfig config;
+  MujocoOptions options;
+  motion::YumiModel yumi;
+  std::mt19937 rng;
+  Time t = 0.0;
+  int substeps = 1;
+  long steps = 0;
+  bool settling = false;
+  double settle_elapsed = 0.0;
+  std::string xml;
+  std::unique_ptr<mjModel, ModelDeleter> m;
+  std::unique_ptr<mjData, DataDeleter> d;
+  int tray_body = -1, tray_geom = -1;
+  std::array<GripperIds, 2> ids{};
+  std::vector<ObjectSlot> slots;
+  std::vector<std::size_t> event_slot;  // slot of each add event (events sorted by time)
+  std::array<ArmSim, 2> arms{};
+  std::array<GripperSim, 2> grippers{};
+  std::array<backend::SensorChannel, 2> sensors{};
+  backend::VisionChannel vision;
+  std::size_t next_event = 0;
+  CellTruth truth;
+  std::array<Arm, 2> arm_components;
+  std::array<Gripper, 2> gripper_components;
+  std::array<Sensor, 2> sensor_components;
+  TrayPose tray_pose_component;
+  std::unique_ptr<Clock> clock;
+  RigidTransform X_L7_S = RigidTransform::Identity();
+  RigidTransform X_SG = RigidTransform::Identity();
+  RigidTransform X_BT = RigidTransform::Identity();  // simulated tray pose now
+  double initial_tray_height = 0.0;
+  std::array<GraspMeasurement, 2> measured{};
+  std::array<Wrench, 2> filtered_wrench{};
+  std::array<bool, 2> slip_reference_set{false, false};
+  std::array<planning::ContactWaypoint, 2> slip_reference{};
+  std::array<double, 2> time_without_contact{0.0, 0.0};
+  double time_without_tray = 0.0;
+  std::set<std::pair<int, int>> touching;  // finger/object and gripper/gripper geom pairs
+
+  double finger_opening(int arm) const noexcept {
+    return config.tray.thickness - d->qpos[ids[idx(arm)].finger_qpos];
+  }
+
+  // Grip force of the actuator: the applied force, or a small opening force when open. While
+  // settling, the force rises from zero over the first two thirds of the settling time.
+  void apply_grip_controls() {
+    for (int i = 0; i < 2; ++i) {
+      const GripperSim& g = grippers[idx(i)];
+      double force = g.applied_force(t);
+      if (settling) {
+        const double ramp = 2.0 / 3.0 * options.settle_time;
+        force *= ramp > 0.0 ? std::min(1.0, settle_elapsed / ramp) : 1.0;
+      }
+      const bool open = truth.dropped || (g.mode == robot::GripperMode::kOpen && g.done_at < 0.0);
+      d->ctrl[ids[idx(i)].actuator] = open || force <= 0.0 ? -1.0 : force;
+    }
+  }
+
+  void fail(const std::string& why) {
+    if (truth.dropped || settling) return;
+    truth.dropped = true;
+    truth.failure = why;
+    // The arms stop and the grippers let go: the pads no longer touch anything, the tray falls.
+    for (const GripperIds& g : ids) {
+      for (const int pad : {g.lower_pad, g.upper_pad}) {
+        m->geom_contype[pad] = 0;
+        m->geom_conaffinity[pad] = 0;
+      }
+    }
+  }
+
+  void set_present(ObjectSlot& slot, bool present) {
+    slot.present = present;
+    m->body_mass[slot.body] = present ? std::max(slot.placed.mass, 0.0) : 0.0;
+    const int group = present ? mjcf::kObjectGroup : 0;
+    m->geom_contype[slot.geom] = group;
+    m->geom_conaffinity[slot.geom] = group;
+  }
+
+  void apply_events() {
+    while (next_event < config.events.size() && config.events[next_event].t <= t) {
+      const std::size_t e_index = next_event++;
+      const ObjectEvent& e = config.events[e_index];
+      if (e.add) {
+        set_present(slots[event_slot[e_index]], true);
+      } else {
+        for (auto& slot : slots) {
+          if (slot.present && slot.placed.name == e.name) set_present(slot, false);
+        }
+      }
+    }
+  }
+
+  void step_arms(double dt) {
+    const double alpha = 1.0 - std::exp(-dt / std::max(config.arm_time_constant, 1e-9));
+    for (int i = 0; i < 2; ++i) {
+      ArmSim& a = arms[idx(i)];
+      const robot::JointVector q_old = a.q;
+      a.q += alpha * (a.q_ref - a.q);
+      a.qd = (a.q - q_old) / dt;
+      a.X_BS = yumi.link7_pose(motion::yumi_side(static_cast<planning::Arm>(i)), a.q) * X_L7_S;
+    }
+  }
+
+  void step_grippers() {
+    for (auto& g : grippers) {
+      if (g.done_at >= 0.0 && t >= g.done_at) {
+        g.force = g.target_force;
+        g.done_at = -1.0;
+        if (g.force >= config.hold_force_min) {
+          g.mode = robot::GripperMode::kHolding;
+        } else if (g.force <= config.slide_force_max && g.force > 0.0) {
+          g.mode = robot::GripperMode::kSliding;
+        } else if (g.force == 0.0) {
+          g.mode = robot::GripperMode::kOpen;
+        } else {
+          g.mode = robot::GripperMode::kHolding;  // between: treated as a (weak) hold
+        }
+      }
+    }
+  }
+
+  bool sliding(int arm) const {
+    const GripperSim& g = grippers[idx(arm)];
+    return g.mode == robot::GripperMode::kSliding && g.done_at < 0.0;
+  }
+
+  // kObjectSlides: the object moves on the tray while a gripper slides.
+  void apply_object_slides(double dt) {
+    if (!sliding(0) && !sliding(1)) return;
+    for (const auto& f : config.faults) {
+      if (f.kind != FaultKind::kObjectSlides || !(t >= f.start && t < f.end)) continue;
+      for (auto& slot : slots) {
+        if (!slot.present || slot.placed.name != f.object) continue;
+        const Vector2 step = f.direction.normalized() * f.magnitude * dt;
+        slot.offset += step;
+        m->body_pos[3 * slot.body] += step.x();
+        m->body_pos[3 * slot.body + 1] += step.y();
+      }
+    }
+  }
+
+  // Advances the physics by one control step, the flanges moving from where they were to the
+  // new forward kinematics along straight lines.
+  void integrate(const std::array<RigidTransform, 2>& X_BS_from) {
+    for (int k = 1; k <= substeps; ++k) {
+      const double s = static_cast<double>(k) / substeps;
+      for (int i = 0; i < 2; ++i) {
+        const RigidTransform X = interpolate(X_BS_from[idx(i)], arms[idx(i)].X_BS, s);
+        const int mocap = ids[idx(i)].flange_mocap;
+        const Eigen::Quaterniond q(X.linear());
+        for (int a = 0; a < 3; ++a) d->mocap_pos[3 * mocap + a] = X.translation()[a];
+        d->mocap_quat[4 * mocap] = q.w();
+        d->mocap_quat[4 * mocap + 1] = q.x();
+        d->mocap_quat[4 * mocap + 2] = q.y();
+        d->mocap_quat[4 * mocap + 3] = q.z();
+      }
+      mj_step(m.get(), d.get());
+      ++steps;
+    }
+    mj_forward(m.get(), d.get());  // contacts, forces and sensors of the new state
+  }
+
+  int gripper_of_pad(int geom) const {
+    for (int i = 0; i < 2; ++i) {
+      if (geom == ids[idx(i)].lower_pad || geom == ids[idx(i)].upper_pad) return i;
+    }
+    return -1;
+  }
+  int gripper_of_finger(int geom) const {
+    for (int i = 0; i < 2; ++i) {
+      if (geom == ids[idx(i)].finger_shape) return i;
+    }
+    return -1;
+  }
+  const ObjectSlot* slot_of_geom(int geom) const {
+    for (const auto& slot : slots) {
+      if (slot.geom == geom) return &slot;
+    }
+    return nullptr;
+  }
+
+  // The grasp point p_i of gripper i on the tray (mid-plane, as the TCP), in the base frame.
+  Vector3 grasp_point_B(int arm) const {
+    const auto& c = truth.contacts[idx(arm)];
+    return X_BT * Vector3(c.p_T.x(), c.p_T.y(), -0.5 * config.tray.thickness);
+  }
+
+  // Reads the contacts: the wrench the tray exerts on each gripper's pads (about p_i, in T),
+  // how many tray contacts each gripper has, and new finger/object or gripper/gripper touches.
+  void measure_contacts() {
+    std::array<Vector3, 2> force_B{Vector3::Zero(), Vector3::Zero()};
+    std::array<Vector3, 2> torque_B{Vector3::Zero(), Vector3::Zero()};
+    std::array<int, 2> count{0, 0};
+    const std::array<Vector3, 2> p_B{grasp_point_B(0), grasp_point_B(1)};
+    std::set<std::pair<int, int>> now_touching;
+    for (int c = 0; c < d->ncon; ++c) {
+      const mjContact& con = d->contact[c];
+      const int g1 = con.geom1, g2 = con.geom2;
+      mjtNum f_contact[6];
+      mj_contactForce(m.get(), d.get(), c, f_contact);
+      mjtNum f_world[3];
+      mju_rotVecMatT(f_world, f_contact, con.frame);  // force geom1 exerts on geom2
+      const Vector3 f_on_2(f_world[0], f_world[1], f_world[2]);
+      const Vector3 pos(con.pos[0], con.pos[1], con.pos[2]);
+      const bool tray1 = g1 == tray_geom, tray2 = g2 == tray_geom;
+      if (tray1 || tray2) {
+        const int arm = gripper_of_pad(tray1 ? g2 : g1);
+        if (arm < 0) continue;
+        const Vector3 f_on_gripper = tray1 ? f_on_2 : Vector3(-f_on_2);
+        force_B[idx(arm)] += f_on_gripper;
+        torque_B[idx(arm)] += (pos - p_B[idx(arm)]).cross(f_on_gripper);
+        ++count[idx(arm)];
+        continue;
+      }
+      const int pad1 = gripper_of_pad(g1), pad2 = gripper_of_pad(g2);
+      const int finger1 = gripper_of_finger(g1), finger2 = gripper_of_finger(g2);
+      std::string what;
+      if (pad1 >= 0 && pad2 >= 0 && pad1 != pad2) {
+        what = "the grippers touched each other";
+      } else if (finger1 >= 0 || finger2 >= 0) {
+        const ObjectSlot* object = slot_of_geom(finger1 >= 0 ? g2 : g1);
+        if (object == nullptr) continue;
+        what = "gripper " + std::to_string((finger1 >= 0 ? finger1 : finger2) + 1) +
+               "'s finger touched object '" + object->placed.name + "'";
+      } else {
+        continue;
+      }
+      const auto pair = std::minmax(g1, g2);
+      now_touching.insert(pair);
+      if (touching.count(pair) == 0 && !settling) {
+        ++truth.collisions;
+        truth.last_collision = what;
+      }
+    }
+    touching = std::move(now_touching);
+    const RotationMatrix R_TB = X_BT.linear().transpose();
+    for (int i = 0; i < 2; ++i) {
+      measured[idx(i)].wrench_T = Wrench(R_TB * force_B[idx(i)], R_TB * torque_B[idx(i)]);
+      measured[idx(i)].tray_contacts = count[idx(i)];
+    }
+  }
+
+  void update_truth(double dt) {
+    X_BT = body_pose(d.get(), tray_body);
+    const RigidTransform X_TB = X_BT.inverse();
+    for (int i = 0; i < 2; ++i) {
+      const RigidTransform X_TG = X_TB * body_pose(d.get(), ids[idx(i)].tool) * X_SG;
+      const Vector3 z_G = X_TG.linear().col(2);
+      truth.contacts[idx(i)].p_T = X_TG.translation().head<2>();
+      truth.contacts[idx(i)].theta = std::atan2(z_G.y(), z_G.x());
+    }
+    measure_contacts();
+
+    // Loads: the measured contact wrench, low-passed against contact ringing.
+    const double beta = 1.0 - std::exp(-dt / std::max(options.load_filter_time_constant, 1e-9));
+    for (int i = 0; i < 2; ++i) {
+      const auto k = idx(i);
+      filtered_wrench[k] = filtered_wrench[k] + (measured[k].wrench_T - filtered_wrench[k]) * beta;
+      truth.grasp_wrench[k] = filtered_wrench[k];
+      truth.arm_force[k] = filtered_wrench[k].force().norm();
+      truth.arm_torque[k] = filtered_wrench[k].torque().norm();
+      if (settling) continue;
+      const double ratio = std::max(truth.arm_force[k] / config.payload[k].max_force,
+                                    truth.arm_torque[k] / config.payload[k].max_torque);
+      truth.peak_load_ratio = std::max(truth.peak_load_ratio, ratio);
+      if (truth.arm_force[k] > config.payload[k].max_force) {
+        fail("arm " + std::to_string(i + 1) + " overloaded: force " +
+             std::to_string(truth.arm_force[k]) + " N above its limit");
+      } else if (truth.arm_torque[k] > config.payload[k].max_torque) {
+        fail("arm " + std::to_string(i + 1) + " overloaded: torque " +
+             std::to_string(truth.arm_torque[k]) + " N m above its limit");
+      }
+    }
+
+    // Slip inside each holding grasp, contact losses, sliding off, falling.
+    for (int i = 0; i < 2; ++i) {
+      const auto k = idx(i);
+      const auto& c = truth.contacts[k];
+      const bool holds = grippers[k].force >= config.hold_force_min;
+      if (!holds || !slip_reference_set[k] || settling) {
+        slip_reference[k] = c;
+        slip_reference_set[k] = holds;
+        truth.grasp_slip[k] = 0.0;
+        truth.grasp_slip_rotation[k] = 0.0;
+      } else {
+        truth.grasp_slip[k] = (c.p_T - slip_reference[k].p_T).norm();
+        truth.grasp_slip_rotation[k] = angular_distance(c.theta, slip_reference[k].theta);
+        truth.max_grasp_slip = std::max(truth.max_grasp_slip, truth.grasp_slip[k]);
+        if (truth.grasp_slip[k] > options.fall_distance) {
+          fail("the tray slipped out of gripper " + std::to_string(i + 1) + "'s grasp");
+        }
+      }
+      const bool closed = grippers[k].mode != robot::GripperMode::kOpen;
+      time_without_contact[k] =
+          closed && measured[k].tray_contacts == 0 ? time_without_contact[k] + dt : 0.0;
+      if (time_without_contact[k] > 0.05) {
+        fail("gripper " + std::to_string(i + 1) + " lost contact with the tray");
+      }
+      if (sliding(i) && !config.tray.outline.contains(c.p_T)) {
+        fail("gripper " + std::to_string(i + 1) + " slid off the tray");
+      }
+    }
+    const bool no_contact = measured[0].tray_contacts == 0 && measured[1].tray_contacts == 0;
+    time_without_tray = no_contact ? time_without_tray + dt : 0.0;
+    if (time_without_tray > 0.02) fail("neither gripper holds the tray: it fell out");
+    if (X_BT.translation().z() < initial_tray_height - options.fall_distance) {
+      fail("the tray fell");
+    }
+
+    // What is on the tray, and the paper's quantities at the measured contacts (truth only).
+    truth.objects.clear();
+    truth.object_displacement.clear();
+    for (const auto& slot : slots) {
+      if (!slot.present) continue;
+      model::PlacedObject o = slot.placed;
+      o.com += slot.offset;
+      o.footprint = o.footprint.transformed(0.0, slot.offset);
+      truth.objects.push_back(o);
+      truth.object_displacement.push_back(slot.offset.norm());
+    }
+    const Vector3 g_T = X_BT.linear().transpose() * Vector3(0, 0, -kStandardGravity);
+    truth.load = model::combined_load(config.tray, truth.objects, g_T);
+    auto p3 = [](const planning::ContactWaypoint& w) { return Vector3(w.p_T.x(), w.p_T.y(), 0); };
+    const auto r = model::evaluate(p3(truth.contacts[0]), p3(truth.contacts[1]), truth.load.p_com,
+                                   truth.load.f_com);
+    if (r.status == Status::kOk) truth.wrenches = r.quantities;
+  }
+
+  Wrench measured_wrench(int arm) const {
+    const GripperIds& g = ids[idx(arm)];
+    const mjtNum* f = d->sensordata + g.force_adr;
+    const mjtNum* tau = d->sensordata + g.torque_adr;
+    // MuJoCo reports what the housing exerts on the gripper; the sensor feels the opposite.
+    return Wrench(-Vector3(f[0], f[1], f[2]), -Vector3(tau[0], tau[1], tau[2]));
+  }
+
+  void sample_outputs() {
+    for (int i = 0; i < 2; ++i) {
+      backend::sample_sensor(
+          sensors[idx(i)], i, t, config, rng,
+          [&](const estimation::ToolParameters& tool) { return measured_wrench(i) + tool.bias_S; });
+    }
+    backend::sample_vision(vision, t, X_BT, config, rng);
+  }
+
+  void step(double dt) {
+    if (!settling) {
+      t += dt;
+      truth.t = t;
+      apply_events();
+    }
+    const std::array<RigidTransform, 2> X_BS_from{arms[0].X_BS, arms[1].X_BS};
+    step_arms(dt);
+    if (!settling) {
+      step_grippers();
+      apply_object_slides(dt);
+    }
+    apply_grip_controls();
+    integrate(X_BS_from);
+    update_truth(dt);
+  }
+
+  int id(mjtObj type, const std::string& name) const {
+    const int i = mj_name2id(m.get(), type, name.c_str());
+    if (i < 0) throw std::runtime_error("MujocoCell: the generated model lacks '" + name + "'");
+    return i;
+  }
+};
+
+MujocoCell::MujocoCell(const SimCellConfig& config, const MujocoOptions& options)
+    : impl_(std::make_unique<Impl>(config, options)) {
+  config.tray.validate();
+  config.gripper.validate();
+  if (!(config.physics_dt > 0.0) || !(config.sensor_rate > 0.0) || !(config.vision_rate > 0.0)) {
+    throw_invalid_argument("SimCellConfig", "physics_dt/sensor_rate/vision_rate", config.physics_dt,
+                           "must be positive");
+  }
+  if (!(options.timestep > 0.0) || options.timestep > config.physics_dt) {
+    throw_invalid_argument("MujocoOptions", "timestep", options.timestep,
+                           "must be positive and at most SimCellConfig::physics_dt");
+  }
+  if (!(options.contact_time_constant >= 2.0 * options.timestep)) {
+    throw_invalid_argument("MujocoOptions", "contact_time_constant", options.contact_time_constant,
+                           "must be at least twice the timestep (MuJoCo's stability limit)");
+  }
+  if (!(options.pad_friction > 0.0) || !(options.finger_mass > 0.0) ||
+      !(options.housing_mass > 0.0)) {
+    throw_invalid_argument("MujocoOptions", "pad_friction/finger_mass/housing_mass",
+                           options.pad_friction, "must be positive");
+  }
+  for (int i = 0; i < 2; ++i) {
+    if (!(config.tools[idx(i)].mass > 2.0 * options.finger_mass) ||
+        !config.tools[idx(i)].p_SoC.allFinite()) {
+      throw_invalid_argument("SimCellConfig", "tools[" + std::to_string(i) + "].mass",
+                             config.tools[idx(i)].mass,
+                             "the gripper below the sensor must weigh more than twice "
+                             "MujocoOptions::finger_mass");
+    }
+  }
+  Impl& s = *impl_;
+  s.substeps = std::max(1, static_cast<int>(std::lround(config.physics_dt / options.timestep)));
+  s.clock = std::make_unique<Impl::Clock>(*this);
+  std::stable_sort(s.config.events.begin(), s.config.events.end(),
+                   [](const ObjectEvent& a, const ObjectEvent& b) { return a.t < b.t; });
+
+  // Arms on their initial grasps by IK, as the mock.
+  s.X_L7_S = motion::YumiModel::link7_to_sensor(s.yumi.options());
+  s.X_SG = s.X_L7_S.inverse() * motion::YumiModel::link7_to_tcp(s.yumi.options());
+  std::array<mjcf::GripperPlacement, 2> placements{};
+  for (int i = 0; i < 2; ++i) {
+    const auto arm = static_cast<planning::Arm>(i);
+    const auto& grasp = config.initial_grasps[idx(i)];
+    if (!config.tray.outline.contains(grasp.p_T)) {
+      throw_invalid_argument(
+          "SimCellConfig", "initial_grasps[" + std::to_string(i) + "]",
+          "(" + std::to_string(grasp.p_T.x()) + ", " + std::to_string(grasp.p_T.y()) + ")",
+          "must lie on the tray");
+    }
+    const motion::GraspIkResult ik =
+        backend::joints_at_grasp(s.yumi, arm, grasp, config.X_BT, config.tray.thickness);
+    if (ik.status != Status::kOk) {
+      throw_invalid_argument("SimCellConfig", "initial_grasps[" + std::to_string(i) + "]",
+                             "unreachable", "no IK solution for this grasp at this tray pose");
+    }
+    Impl::ArmSim& a = s.arms[idx(i)];
+    a.q = a.q_ref = ik.q;
+    a.X_BS = s.yumi.link7_pose(motion::yumi_side(arm), a.q) * s.X_L7_S;
+    s.truth.contacts[idx(i)] = grasp;
+    mjcf::GripperPlacement& p = placements[idx(i)];
+    p.X_BS = a.X_BS;
+    p.X_SG = s.X_SG;
+    const Vector3 n_S = a.X_BS.linear().transpose() * config.X_BT.linear().col(2);
+    p.upper_side = s.X_SG.linear().col(0).dot(n_S) >= 0.0 ? 1.0 : -1.0;
+  }
+
+  // One slot per object that is ever on the tray: the initial ones, then every add event's.
+  for (const auto& o : config.objects) s.slots.push_back({o, Vector2::Zero(), -1, -1, false});
+  s.event_slot.assign(s.config.events.size(), 0);
+  for (std::size_t e = 0; e < s.config.events.size(); ++e) {
+    if (!s.config.events[e].add) continue;
+    s.event_slot[e] = s.slots.size();
+    s.slots.push_back({s.config.events[e].object, Vector2::Zero(), -1, -1, false});
+  }
+
+  install_mujoco_handlers();
+  s.xml = mjcf::build(config, options, placements, [&] {
+    std::vector<model::PlacedObject> objects;
+    for (const auto& slot : s.slots) objects.push_back(slot.placed);
+    return objects;
+  }());
+  s.m.reset(load_from_string(s.xml));
+  s.d.reset(mj_makeData(s.m.get()));
+  s.tray_body = s.id(mjOBJ_BODY, mjcf::kTrayBody);
+  s.tray_geom = s.id(mjOBJ_GEOM, mjcf::kTrayGeom);
+  for (int i = 0; i < 2; ++i) {
+    Impl::GripperIds& g = s.ids[idx(i)];
+    g.flange_mocap = s.m->body_mocapid[s.id(mjOBJ_BODY, mjcf::flange_body(i))];
+    g.tool = s.id(mjOBJ_BODY, mjcf::tool_body(i));
+    g.finger = s.id(mjOBJ_BODY, mjcf::finger_body(i));
+    g.lower_pad = s.id(mjOBJ_GEOM, mjcf::lower_pad_geom(i));
+    g.upper_pad = s.id(mjOBJ_GEOM, mjcf::upper_pad_geom(i));
+    g.finger_shape = s.id(mjOBJ_GEOM, mjcf::finger_geom(i));
+    g.finger_qpos = s.m->jnt_qposadr[s.id(mjOBJ_JOINT, mjcf::finger_joint(i))];
+    g.actuator = s.id(mjOBJ_ACTUATOR, mjcf::grip_actuator(i));
+    g.force_adr = s.m->sensor_adr[s.id(mjOBJ_SENSOR, mjcf::force_sensor(i))];
+    g.torque_adr = s.m->sensor_adr[s.id(mjOBJ_SENSOR, mjcf::torque_sensor(i))];
+  }
+  for (std::size_t k = 0; k < s.slots.size(); ++k) {
+    s.slots[k].body = s.id(mjOBJ_BODY, mjcf::object_body(k));
+    s.slots[k].geom = s.id(mjOBJ_GEOM, mjcf::object_geom(k));
+    s.set_present(s.slots[k], k < config.objects.size());
+  }
+  for (auto& g : s.grippers)
+    g.force = g.target_force = std::min(20.0, config.gripper.max_grip_force);
+  mj_forward(s.m.get(), s.d.get());
+  s.X_BT = config.X_BT;
+  s.initial_tray_height = config.X_BT.translation().z();
+  s.apply_events();  // objects placed at t = 0
+
+  // The tray settles into the grasps before the clock starts.
+  s.settling = true;
+  const int settle_steps = static_cast<int>(std::ceil(options.settle_time / config.physics_dt));
+  for (int k = 0; k < settle_steps; ++k) {
+    s.settle_elapsed = k * config.physics_dt;
+    s.step(config.physics_dt);
+  }
+  s.settling = false;
+  s.update_truth(0.0);
+  s.sample_outputs();
+}
+
+MujocoCell::~MujocoCell() = default;
+
+robot::Cell MujocoCell::cell() {
+  Impl& s = *impl_;
+  robot::Cell c;
+  for (std::size_t i = 0; i < 2; ++i) {
+    c.arms[i] = &s.arm_components[i];
+    c.grippers[i] = &s.gripper_components[i];
+    c.sensors[i] = &s.sensor_components[i];
+  }
+  c.tray_pose = &s.tray_pose_component;
+  c.clock = s.clock.get();
+  return c;
+}
+
+void MujocoCell::advance_to(robot::Time t) {
+  Impl& s = *impl_;
+  while (s.t + 0.5 * s.config.physics_dt <= t) {
+    s.step(s.config.physics_dt);
+    s.sample_outputs();
+  }
+}
+
+robot::Time MujocoCell::now() const noexcept { return impl_->t; }
+const CellTruth& MujocoCell::truth() const noexcept { return impl_->truth; }
+const SimCellConfig& MujocoCell::config() const noexcept { return impl_->config; }
+const motion::YumiModel& MujocoCell::yumi() const noexcept { return impl_->yumi; }
+const MujocoOptions& MujocoCell::options() const noexcept { return impl_->options; }
+const std::string& MujocoCell::mjcf() const noexcept { return impl_->xml; }
+RigidTransform MujocoCell::tray_pose() const { return impl_->X_BT; }
+Wrench MujocoCell::measured_wrench(int arm) const { return impl_->measured_wrench(arm); }
+long MujocoCell::physics_steps() const noexcept { return impl_->steps; }
+
+std::array<robot::JointVector, 2> MujocoCell::joint_positions() const {
+  return {impl_->arms[0].q, impl_->arms[1].q};
+}
+
+}  // namespace wrench_balancing::mujoco

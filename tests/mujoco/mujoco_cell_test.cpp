@@ -1,0 +1,229 @@
+// The MuJoCo cell against physics: the truths here are weights, equilibrium and distances, never
+// the wrench model (docs/mujoco.md, "Tests").
+#include <wrench_balancing/mujoco/mujoco_cell.hpp>
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+
+#include <wrench_balancing/estimation/ft_preprocessing.hpp>
+#include <wrench_balancing/motion/sliding_motion.hpp>
+
+namespace wrench_balancing::mujoco {
+namespace {
+
+using backend::SimCellConfig;
+
+// Activates every component of the cell.
+void activate(robot::Cell cell) {
+  for (std::size_t i = 0; i < 2; ++i) {
+    for (robot::Component* c : {static_cast<robot::Component*>(cell.arms[i]),
+                                static_cast<robot::Component*>(cell.grippers[i]),
+                                static_cast<robot::Component*>(cell.sensors[i])}) {
+      ASSERT_EQ(c->configure(), robot::ReturnType::kOk);
+      ASSERT_EQ(c->activate(), robot::ReturnType::kOk);
+    }
+  }
+  ASSERT_EQ(cell.tray_pose->configure(), robot::ReturnType::kOk);
+  ASSERT_EQ(cell.tray_pose->activate(), robot::ReturnType::kOk);
+}
+
+// What the sensors say the tray exerts on each gripper at its contact (f_i, tau_i in T), from
+// the readings through the Balancer's preprocessing, averaged over `samples` control steps.
+std::array<Wrench, 2> measured_grasp_wrenches(MujocoCell& sim, int samples) {
+  robot::Cell cell = sim.cell();
+  std::array<Wrench, 2> sum{};
+  for (int k = 0; k < samples; ++k) {
+    sim.advance_to(sim.now() + sim.config().physics_dt);
+    robot::TrayPoseSample tray;
+    cell.tray_pose->read(tray);
+    const auto q = sim.joint_positions();
+    for (int i = 0; i < 2; ++i) {
+      robot::WrenchSample raw;
+      cell.sensors[static_cast<std::size_t>(i)]->read(raw);
+      estimation::RawWrenchSample in;
+      in.F_So_S_raw = raw.F_S;
+      in.X_BS = sim.yumi().sensor_pose(motion::yumi_side(static_cast<planning::Arm>(i)),
+                                       q[static_cast<std::size_t>(i)]);
+      in.X_BT = sim.tray_pose();
+      const auto& c = sim.truth().contacts[static_cast<std::size_t>(i)];
+      in.p_TG = Vector3(c.p_T.x(), c.p_T.y(), 0.0);
+      const auto out =
+          estimation::preprocess_wrench(in, sim.config().tools[static_cast<std::size_t>(i)]);
+      EXPECT_EQ(out.status, Status::kOk);
+      sum[static_cast<std::size_t>(i)] = sum[static_cast<std::size_t>(i)] + out.F_G_T;
+    }
+  }
+  return {sum[0] * (1.0 / samples), sum[1] * (1.0 / samples)};
+}
+
+// The paper's cell with a 150 g mug off-centre, noise-free sensors (the tests average anyway).
+SimCellConfig cell_with_mug() {
+  SimCellConfig c = SimCellConfig::paper_cell();
+  c.objects.push_back(
+      model::PlacedObject::box("mug", Vector2(0.06, 0.05), 0.08, 0.08, 0.09, 0.150));
+  c.force_noise = 0.0;
+  c.torque_noise = 0.0;
+  return c;
+}
+
+Vector3 p3(const planning::ContactWaypoint& w) { return Vector3(w.p_T.x(), w.p_T.y(), 0.0); }
+
+TEST(MujocoCell, ReportsItsBackendAndRejectsBadOptions) {
+  MujocoCell sim(SimCellConfig::paper_cell());
+  EXPECT_EQ(sim.backend_name(), "mujoco");
+  EXPECT_FALSE(sim.truth().dropped) << sim.truth().failure;
+  EXPECT_NE(sim.mjcf().find("<force name=\"wrist_force_1\""), std::string::npos);
+  MujocoOptions bad;
+  bad.contact_time_constant = bad.timestep;
+  EXPECT_THROW(MujocoCell(SimCellConfig::paper_cell(), bad), std::invalid_argument);
+  SimCellConfig off_tray = SimCellConfig::paper_cell();
+  off_tray.initial_grasps[0].p_T = Vector2(-0.5, 0.0);
+  EXPECT_THROW(MujocoCell{off_tray}, std::invalid_argument);
+}
+
+// (a) Static hold: the compensated sensor forces carry the tray's and the mug's weight, and the
+// measured wrenches are in equilibrium with the weight about the tray origin.
+TEST(MujocoCell, StaticHoldSensorsCarryTheWeightInEquilibrium) {
+  const SimCellConfig config = cell_with_mug();
+  MujocoCell sim(config);
+  activate(sim.cell());
+  sim.advance_to(0.5);
+  const auto F = measured_grasp_wrenches(sim, 100);
+  const double mass = config.tray.mass + config.objects[0].mass;
+  const Vector3 weight_T =
+      mass * (sim.tray_pose().linear().transpose() * Vector3(0, 0, -kStandardGravity));
+  const Vector3 f_sum = F[0].force() + F[1].force();
+  std::printf("measured f1 %.4f %.4f %.4f f2 %.4f %.4f %.4f weight %.4f\n", F[0].force().x(),
+              F[0].force().y(), F[0].force().z(), F[1].force().x(), F[1].force().y(),
+              F[1].force().z(), weight_T.z());
+  // What the tray exerts on the grippers is its weight.
+  EXPECT_NEAR(f_sum.z(), weight_T.z(), 0.03 * weight_T.norm());
+  EXPECT_LT((f_sum - weight_T).norm(), 0.03 * weight_T.norm());
+  // Moments about the tray origin: tau1 + tau2 + p1 x f1 + p2 x f2 = p_com x f_com, with the
+  // COM from the masses (the tray's centroid at its mid-plane, the mug's at half its height).
+  const Vector3 p1 = p3(sim.truth().contacts[0]) - Vector3(0, 0, 0.5 * config.tray.thickness);
+  const Vector3 p2 = p3(sim.truth().contacts[1]) - Vector3(0, 0, 0.5 * config.tray.thickness);
+  const Vector3 c_tray(0, 0, -0.5 * config.tray.thickness);
+  const Vector3 c_mug(0.06, 0.05, 0.045);
+  const Vector3 moment_weight =
+      (config.tray.mass * c_tray + config.objects[0].mass * c_mug).cross(weight_T / mass);
+  const Vector3 moment_grasps =
+      F[0].torque() + F[1].torque() + p1.cross(F[0].force()) + p2.cross(F[1].force());
+  std::printf("moment of grasps %.5f %.5f %.5f of weight %.5f %.5f %.5f\n", moment_grasps.x(),
+              moment_grasps.y(), moment_grasps.z(), moment_weight.x(), moment_weight.y(),
+              moment_weight.z());
+  EXPECT_LT((moment_grasps - moment_weight).norm(), 0.03 * moment_weight.norm() + 0.002);
+  // The contact forces the physics reports (truth) say the same as the sensors.
+  const Vector3 f_truth = sim.truth().grasp_wrench[0].force() + sim.truth().grasp_wrench[1].force();
+  EXPECT_LT((f_truth - weight_T).norm(), 0.03 * weight_T.norm());
+}
+
+// (b) Holding still for 2 s, the tray does not creep in the grasps.
+TEST(MujocoCell, TrayDoesNotCreepWhileHeld) {
+  MujocoCell sim(cell_with_mug());
+  const RigidTransform X0 = sim.tray_pose();
+  sim.advance_to(2.0);
+  const double creep = (sim.tray_pose().translation() - X0.translation()).norm();
+  std::printf("creep in 2 s: %.4f mm, grasp slip %.4f / %.4f mm\n", 1e3 * creep,
+              1e3 * sim.truth().grasp_slip[0], 1e3 * sim.truth().grasp_slip[1]);
+  EXPECT_LT(creep, 0.0005);
+  EXPECT_LT(sim.truth().max_grasp_slip, 0.0005);
+  EXPECT_FALSE(sim.truth().dropped) << sim.truth().failure;
+}
+
+// Drives `arm`'s TCP along a straight slide of its contact to `goal` in `duration` seconds,
+// through joint references from grasp IK, one per control step.
+void slide_arm(MujocoCell& sim, int arm, const Vector2& goal, double duration) {
+  robot::Cell cell = sim.cell();
+  const auto a = static_cast<planning::Arm>(arm);
+  const planning::ContactWaypoint start = sim.truth().contacts[static_cast<std::size_t>(arm)];
+  const double dt = sim.config().physics_dt;
+  const int steps = static_cast<int>(duration / dt);
+  robot::JointVector q = sim.joint_positions()[static_cast<std::size_t>(arm)];
+  for (int k = 1; k <= steps; ++k) {
+    const double s = static_cast<double>(k) / steps;
+    planning::ContactWaypoint w = start;
+    w.p_T = (1.0 - s) * start.p_T + s * goal;
+    const auto ik =
+        motion::solve_grasp_ik(sim.yumi(), a, w, sim.config().X_BT, sim.config().tray.thickness, q);
+    ASSERT_EQ(ik.status, Status::kOk);
+    q = ik.q;
+    robot::JointCommand command;
+    command.position = q;
+    ASSERT_EQ(cell.arms[static_cast<std::size_t>(arm)]->write(command), robot::ReturnType::kOk);
+    sim.advance_to(sim.now() + dt);
+  }
+}
+
+// (c) A slide at the sliding force moves the contact by the commanded amount while the other
+// gripper holds.
+TEST(MujocoCell, SlidingMovesTheContactWhileTheOtherGripperHolds) {
+  SimCellConfig config = SimCellConfig::paper_cell();
+  config.force_noise = config.torque_noise = 0.0;
+  MujocoCell sim(config);
+  robot::Cell cell = sim.cell();
+  activate(cell);
+  const Vector2 start = sim.truth().contacts[1].p_T;
+  const Vector2 goal = start + Vector2(-0.04, 0.02);
+  ASSERT_EQ(cell.grippers[1]->request_slide(5.0), robot::ReturnType::kOk);
+  sim.advance_to(sim.now() + sim.config().gripper_latency + 0.05);
+  slide_arm(sim, 1, goal, 2.0);
+  sim.advance_to(sim.now() + 0.3);
+  ASSERT_EQ(cell.grippers[1]->request_grip(20.0), robot::ReturnType::kOk);
+  sim.advance_to(sim.now() + sim.config().gripper_latency + 0.2);
+  const auto& truth = sim.truth();
+  ASSERT_FALSE(truth.dropped) << truth.failure;
+  std::printf("tray moved %.2f mm, gripper 1 slip rotation %.4f rad\n",
+              1e3 * (sim.tray_pose().translation() - config.X_BT.translation()).norm(),
+              truth.grasp_slip_rotation[0]);
+  std::printf(
+      "contact 2 moved %.2f mm of %.2f mm commanded (error %.3f mm); gripper 1 slip "
+      "%.3f mm; peak load %.2f of the limit\n",
+      1e3 * (truth.contacts[1].p_T - start).norm(), 1e3 * (goal - start).norm(),
+      1e3 * (truth.contacts[1].p_T - goal).norm(), 1e3 * truth.max_grasp_slip,
+      truth.peak_load_ratio);
+  EXPECT_LT((truth.contacts[1].p_T - goal).norm(), 0.002);
+  EXPECT_LT(truth.grasp_slip[0], 0.001);
+  EXPECT_LT(truth.max_grasp_slip, 0.001);
+}
+
+// (d) An object too heavy for the arms drops the tray: the failure names the overloaded arm and
+// the tray falls.
+TEST(MujocoCell, OverloadDropsTheTray) {
+  SimCellConfig config = SimCellConfig::paper_cell();
+  backend::ObjectEvent add;
+  add.t = 0.5;
+  add.object = model::PlacedObject::box("brick", Vector2(0.0, 0.0), 0.1, 0.08, 0.05, 0.6);
+  config.events.push_back(add);
+  MujocoCell sim(config);
+  sim.advance_to(0.45);
+  EXPECT_FALSE(sim.truth().dropped) << sim.truth().failure;
+  const double z0 = sim.tray_pose().translation().z();
+  sim.advance_to(1.5);
+  ASSERT_TRUE(sim.truth().dropped);
+  EXPECT_NE(sim.truth().failure.find("overloaded"), std::string::npos) << sim.truth().failure;
+  EXPECT_LT(sim.tray_pose().translation().z(), z0 - 0.05) << "the tray should have fallen";
+}
+
+// (e) Speed: a 10 s episode of holding, reported as the real-time factor.
+TEST(MujocoCell, RealTimeFactorOfATenSecondHold) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  MujocoCell sim(cell_with_mug());
+  const long settle_steps = sim.physics_steps();
+  const auto run_start = std::chrono::steady_clock::now();
+  sim.advance_to(10.0);
+  const auto end = std::chrono::steady_clock::now();
+  const double wall = std::chrono::duration<double>(end - run_start).count();
+  const double build = std::chrono::duration<double>(run_start - wall_start).count();
+  const long steps = sim.physics_steps() - settle_steps;
+  std::printf(
+      "10 s simulated in %.3f s wall (build + settle %.3f s): real-time factor %.1f, "
+      "%.0f physics steps/s\n",
+      wall, build, 10.0 / wall, static_cast<double>(steps) / wall);
+  EXPECT_GT(10.0 / wall, 1.0);
+}
+
+}  // namespace
+}  // namespace wrench_balancing::mujoco
