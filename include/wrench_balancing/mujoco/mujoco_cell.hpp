@@ -30,7 +30,7 @@ namespace wrench_balancing::mujoco {
 struct MujocoOptions {
   double timestep = 0.001;  ///< physics step [s]; must divide SimCellConfig::physics_dt
   /// Sliding friction coefficient between a finger pad and the tray.
-  double pad_friction = 0.15;
+  double pad_friction = 0.05;
   /// Torsional friction of a pad contact [m]: the largest torque about the contact normal per
   /// newton of normal force (MuJoCo condim 4, "soft fingers").
   double pad_torsional_friction = 0.01;
