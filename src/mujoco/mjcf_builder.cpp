@@ -74,6 +74,7 @@ std::string lower_pad_geom(int arm) { return numbered("lower_pad_", arm + 1); }
 std::string upper_pad_geom(int arm) { return numbered("upper_pad_", arm + 1); }
 std::string finger_geom(int arm) { return numbered("upper_finger_body_", arm + 1); }
 std::string finger_joint(int arm) { return numbered("upper_finger_slide_", arm + 1); }
+std::string mount_joint(int arm) { return numbered("compliant_mount_", arm + 1); }
 std::string grip_actuator(int arm) { return numbered("grip_force_", arm + 1); }
 std::string force_sensor(int arm) { return numbered("wrist_force_", arm + 1); }
 std::string torque_sensor(int arm) { return numbered("wrist_torque_", arm + 1); }
@@ -97,7 +98,8 @@ std::string build(const backend::SimCellConfig& config, const MujocoOptions& opt
   xml << "<mujoco model=\"wrench_balancing_cell\">\n"
       << "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
       << "  <option timestep=\"" << options.timestep << "\" gravity=\"0 0 " << -kStandardGravity
-      << "\" cone=\"elliptic\" impratio=\"10\" noslip_iterations=\"10\" solver=\"Newton\""
+      << "\" cone=\"elliptic\" impratio=\"" << options.impratio << "\" noslip_iterations=\""
+      << options.noslip_iterations << "\" solver=\"Newton\""
       << " iterations=\"100\" tolerance=\"1e-10\"/>\n"
       << "  <size nconmax=\"400\" njmax=\"3000\"/>\n"
       << "  <default>\n"
@@ -176,12 +178,20 @@ std::string build(const backend::SimCellConfig& config, const MujocoOptions& opt
 
     xml << "    <body name=\"" << flange_body(i) << "\" mocap=\"true\"";
     xml.pose(g.X_BS);
-    xml << "/>\n    <body name=\"" << housing_body(i) << '"';
-    xml.pose(g.X_BS);
-    xml << ">\n      <freejoint name=\"housing_free_" << i + 1 << "\"/>\n"
-        << "      <inertial pos=\"0 0 0\" mass=\"" << options.housing_mass
+    if (options.welded_grippers) {
+      xml << "/>\n    <body name=\"" << housing_body(i) << '"';
+      xml.pose(g.X_BS);
+      xml << ">\n      <freejoint name=\"housing_free_" << i + 1 << "\"/>\n";
+    } else {
+      xml << ">\n";
+    }
+    xml << "      <inertial pos=\"0 0 0\" mass=\"" << options.housing_mass
         << "\" diaginertia=\"1e-5 1e-5 1e-5\"/>\n"
         << "      <body name=\"" << tool_body(i) << "\">\n"
+        << "        <joint name=\"" << mount_joint(i) << "\" type=\"slide\" axis=\"";
+    xml.vec(g.normal_S);
+    xml << "\" stiffness=\"" << options.mount_stiffness << "\" damping=\"" << options.mount_damping
+        << "\"/>\n"
         << "        <inertial pos=\"";
     xml.vec(base_com);
     xml << "\" mass=\"" << base_mass << "\" diaginertia=\"2e-4 2e-4 2e-4\"/>\n"
@@ -206,7 +216,7 @@ std::string build(const backend::SimCellConfig& config, const MujocoOptions& opt
         << "        </body>\n      </body>\n    </body>\n";
   }
   xml << "  </worldbody>\n  <equality>\n";
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < 2 && options.welded_grippers; ++i) {
     xml << "    <weld body1=\"" << flange_body(i) << "\" body2=\"" << housing_body(i)
         << "\" solref=\"" << 2.0 * options.timestep << " 1\" solimp=\"0.95 0.99 0.001\"/>\n";
   }

@@ -18,6 +18,8 @@ struct GripperPlacement {
   RigidTransform X_SG = RigidTransform::Identity();  ///< TCP (frame G) in S
   /// +1 when the upper finger (on the tray's top face) lies along +x_G, -1 along -x_G.
   double upper_side = 1.0;
+  /// The tray's normal in S: the axis of the compliant mount.
+  Vector3 normal_S = Vector3::UnitZ();
 };
 
 /// Half thickness of a finger pad along the closing axis [m].
@@ -34,6 +36,7 @@ std::string lower_pad_geom(int arm);
 std::string upper_pad_geom(int arm);
 std::string finger_geom(int arm);
 std::string finger_joint(int arm);
+std::string mount_joint(int arm);
 std::string grip_actuator(int arm);
 std::string force_sensor(int arm);
 std::string torque_sensor(int arm);

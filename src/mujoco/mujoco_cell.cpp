@@ -121,7 +121,7 @@ struct MujocoCell::Impl {
   struct GripperIds {
     int flange_mocap = -1, tool = -1, finger = -1;
     int lower_pad = -1, upper_pad = -1, finger_shape = -1;
-    int finger_qpos = -1, actuator = -1, force_adr = -1, torque_adr = -1;
+    int finger_qpos = -1, mount_qpos = -1, actuator = -1, force_adr = -1, torque_adr = -1;
   };
   // One object that is on the tray at some time, and its rigid part of the tray body.
   struct ObjectSlot {
@@ -581,6 +581,24 @@ struct MujocoCell::Impl {
     if (r.status == Status::kOk) truth.wrenches = r.quantities;
   }
 
+  // Moves each mount spring's rest position by half the tray mid-plane's offset from the TCP
+  // along the normal: a gentle servo while settling, so that at t = 0 the tray lies where the
+  // arms' forward kinematics says the grasps are.
+  void preload_mounts() {
+    for (int i = 0; i < 2; ++i) {
+      m->qpos_spring[ids[idx(i)].mount_qpos] -= 0.5 * tray_offset_from_tcp(i);
+    }
+  }
+
+  /// Offset of the tray's mid-plane from the TCP arm `arm`'s joints put there, along the tray
+  /// normal [m] (zero after settling).
+  double tray_offset_from_tcp(int arm) const {
+    const RigidTransform X_B_tray = body_pose(d.get(), tray_body);
+    const Vector3 n_B = X_B_tray.linear().col(2);
+    const Vector3 mid_B = X_B_tray.translation() - 0.5 * config.tray.thickness * n_B;
+    return (mid_B - (arms[idx(arm)].X_BS * X_SG).translation()).dot(n_B);
+  }
+
   Wrench measured_wrench(int arm) const {
     const GripperIds& g = ids[idx(arm)];
     const mjtNum* f = d->sensordata + g.force_adr;
@@ -686,6 +704,7 @@ MujocoCell::MujocoCell(const SimCellConfig& config, const MujocoOptions& options
     p.X_SG = s.X_SG;
     const Vector3 n_S = a.X_BS.linear().transpose() * config.X_BT.linear().col(2);
     p.upper_side = s.X_SG.linear().col(0).dot(n_S) >= 0.0 ? 1.0 : -1.0;
+    p.normal_S = n_S;
   }
 
   // One slot per object that is ever on the tray: the initial ones, then every add event's.
@@ -716,6 +735,7 @@ MujocoCell::MujocoCell(const SimCellConfig& config, const MujocoOptions& options
     g.upper_pad = s.id(mjOBJ_GEOM, mjcf::upper_pad_geom(i));
     g.finger_shape = s.id(mjOBJ_GEOM, mjcf::finger_geom(i));
     g.finger_qpos = s.m->jnt_qposadr[s.id(mjOBJ_JOINT, mjcf::finger_joint(i))];
+    g.mount_qpos = s.m->jnt_qposadr[s.id(mjOBJ_JOINT, mjcf::mount_joint(i))];
     g.actuator = s.id(mjOBJ_ACTUATOR, mjcf::grip_actuator(i));
     g.force_adr = s.m->sensor_adr[s.id(mjOBJ_SENSOR, mjcf::force_sensor(i))];
     g.torque_adr = s.m->sensor_adr[s.id(mjOBJ_SENSOR, mjcf::torque_sensor(i))];
@@ -738,6 +758,9 @@ MujocoCell::MujocoCell(const SimCellConfig& config, const MujocoOptions& options
   for (int k = 0; k < settle_steps; ++k) {
     s.settle_elapsed = k * config.physics_dt;
     s.step(config.physics_dt);
+    const bool preloading = s.settle_elapsed > 0.3 * options.settle_time &&
+                            s.settle_elapsed < 0.8 * options.settle_time;
+    if (preloading && k % 10 == 0) s.preload_mounts();
   }
   s.settling = false;
   s.update_truth(0.0);
@@ -775,6 +798,7 @@ const MujocoOptions& MujocoCell::options() const noexcept { return impl_->option
 const std::string& MujocoCell::mjcf() const noexcept { return impl_->xml; }
 RigidTransform MujocoCell::tray_pose() const { return impl_->X_BT; }
 Wrench MujocoCell::measured_wrench(int arm) const { return impl_->measured_wrench(arm); }
+double MujocoCell::tray_offset_from_tcp(int arm) const { return impl_->tray_offset_from_tcp(arm); }
 long MujocoCell::physics_steps() const noexcept { return impl_->steps; }
 
 std::array<robot::JointVector, 2> MujocoCell::joint_positions() const {

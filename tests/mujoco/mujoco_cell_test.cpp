@@ -74,6 +74,10 @@ TEST(MujocoCell, ReportsItsBackendAndRejectsBadOptions) {
   MujocoCell sim(SimCellConfig::paper_cell());
   EXPECT_EQ(sim.backend_name(), "mujoco");
   EXPECT_FALSE(sim.truth().dropped) << sim.truth().failure;
+  std::printf("tray mid-plane from the TCPs after settling: %.2f / %.2f um\n",
+              1e6 * sim.tray_offset_from_tcp(0), 1e6 * sim.tray_offset_from_tcp(1));
+  EXPECT_LT(std::abs(sim.tray_offset_from_tcp(0)), 2e-5);
+  EXPECT_LT(std::abs(sim.tray_offset_from_tcp(1)), 2e-5);
   EXPECT_NE(sim.mjcf().find("<force name=\"wrist_force_1\""), std::string::npos);
   MujocoOptions bad;
   bad.contact_time_constant = bad.timestep;

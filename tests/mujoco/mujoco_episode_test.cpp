@@ -51,13 +51,9 @@ void print_episode(const EpisodeResult& ep) {
   }
 }
 
-// Today the Balancer does not finish this episode on the MuJoCo cell (docs/mujoco.md,
-// "Limitations"): about 40 ms after the sliding arm starts its trajectory, the measured force on
-// an arm crosses the payload limit and the safety monitor stops the arms. This test pins what
-// does work: the Balancer estimates and plans from measured wrenches, starts the slide, and its
-// safety stop keeps the tray (nothing is dropped). When the slide works, the test must be turned
-// back into "the outcome is balanced" (the commented assertions).
-TEST(MujocoEpisode, MugOnThePaperTray) {
+// (f) The Balancer estimates the COM from measured wrenches, plans, slides and verifies: the
+// episode ends balanced, the tray still held, and the true torque about the grasp line falls.
+TEST(MujocoEpisode, BalancesTheMugOnThePaperTray) {
   const scenario::Scenario s = scenario::load_scenario_string(kScenario, "<test>");
   EpisodeOptions options;
   options.stop_when_done = true;
@@ -65,11 +61,31 @@ TEST(MujocoEpisode, MugOnThePaperTray) {
   print_episode(ep);
   EXPECT_EQ(ep.backend, "mujoco");
   ASSERT_FALSE(ep.dropped) << ep.final_truth.failure;
-  ASSERT_EQ(ep.requests.size(), 1u);
+  ASSERT_EQ(ep.outcome, EpisodeOutcome::kBalanced) << to_string(ep.outcome);
+  EXPECT_LT(ep.final_truth.wrenches.tau_e.norm(), 0.25 * ep.initial_truth.wrenches.tau_e.norm());
+  EXPECT_LT(ep.final_truth.max_grasp_slip, 0.001);
+  EXPECT_EQ(ep.final_truth.collisions, 0);
+}
+
+// Welded grippers (MujocoOptions::welded_grippers) move with real velocities; with them the
+// measured wrench of a sliding arm grows with its speed beyond the contact forces and the
+// safety monitor stops the slide (docs/mujoco.md, "Limitations"). This pins that behaviour:
+// the arms stop and the tray is kept.
+TEST(MujocoEpisode, WeldedGrippersStopSafelyAtTheFirstSlide) {
+  const scenario::Scenario s = scenario::load_scenario_string(kScenario, "<test>");
+  RunConfiguration r = configure(s);
+  mujoco::MujocoOptions o;
+  o.welded_grippers = true;
+  mujoco::MujocoCell cell(r.cell, o);
+  pipeline::StandardPlanner planner(r.planner);
+  EpisodeOptions options;
+  options.duration = r.duration;
+  options.stop_when_done = true;
+  const EpisodeResult ep = run_episode(cell, planner, r.balancer, options);
+  print_episode(ep);
+  ASSERT_FALSE(ep.dropped) << ep.final_truth.failure;
   EXPECT_TRUE(ep.outcome == EpisodeOutcome::kBalanced || ep.outcome == EpisodeOutcome::kAborted)
       << to_string(ep.outcome);
-  // ASSERT_EQ(ep.outcome, EpisodeOutcome::kBalanced) << to_string(ep.outcome);
-  // EXPECT_LT(ep.final_truth.wrenches.tau_e.norm(), 0.5 * ep.initial_truth.wrenches.tau_e.norm());
 }
 
 // Experiment: the same episode with the cell's physics settings from the environment.
@@ -81,6 +97,8 @@ TEST(MujocoEpisode, Experiment) {
   if (const char* v = std::getenv("WB_MU")) o.pad_friction = std::atof(v);
   if (const char* v = std::getenv("WB_TAU")) r.cell.arm_time_constant = std::atof(v);
   if (const char* v = std::getenv("WB_HOUSING")) o.housing_mass = std::atof(v);
+  if (const char* v = std::getenv("WB_NOSLIP")) o.noslip_iterations = std::atoi(v);
+  if (std::getenv("WB_WELDED") != nullptr) o.welded_grippers = true;
   if (std::getenv("WB_NO_VISION_NOISE") != nullptr) {
     r.cell.vision_position_noise = 0.0;
     r.cell.vision_rotation_noise = 0.0;

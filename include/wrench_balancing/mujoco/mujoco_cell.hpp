@@ -40,8 +40,22 @@ struct MujocoOptions {
   double finger_mass = 0.02;
   /// Mass of the sensor housing between the arm's flange and the sensor [kg] (not measured).
   double housing_mass = 0.05;
-  /// The tray settles in the grasps this long before t = 0 [s].
-  double settle_time = 0.3;
+  /// true: each gripper is a free body welded to its arm's mocap flange (it moves with real
+  /// velocities, so sliding fingers drag the tray); false: it hangs rigidly from the mocap
+  /// flange (kinematic: MuJoCo sees it at rest, moved from step to step).
+  bool welded_grippers = false;
+  /// Friction/normal impedance ratio and noslip post-pass iterations (against creep).
+  double impratio = 10.0;
+  int noslip_iterations = 10;
+  /// Compliance of each gripper's mount along the tray normal: a spring between the sensor
+  /// housing and the gripper [N/m] and its damping [N s/m]. A real arm and gripper yield by
+  /// about a millimetre per few newtons; rigid kinematic grippers turn every micrometre between
+  /// a planned path and the simulated tray into newtons (docs/mujoco.md).
+  double mount_stiffness = 3000.0;
+  double mount_damping = 50.0;
+  /// The tray settles in the grasps this long before t = 0 [s]; meanwhile each mount's spring
+  /// is preloaded so that the tray's mid-plane ends at the grippers' TCPs.
+  double settle_time = 0.6;
   /// Time constant of the low-pass filter on the measured grasp wrench the payload limits are
   /// checked against [s] (contact forces ring for a few ms after each impact).
   double load_filter_time_constant = 0.05;
@@ -77,6 +91,9 @@ class MujocoCell final : public backend::SimulatedCell {
   /// Raw MuJoCo force/torque sensor reading of `arm` in the sensor frame, as the wrench the tool
   /// exerts on the sensor (kLoadOnSensor), before bias and noise.
   Wrench measured_wrench(int arm) const;
+  /// Offset of the simulated tray's mid-plane from the TCP where `arm`'s joints put it, along
+  /// the tray normal [m]: about zero after settling.
+  double tray_offset_from_tcp(int arm) const;
   /// Physics steps taken so far (settling included).
   long physics_steps() const noexcept;
 
