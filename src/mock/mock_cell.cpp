@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
+#include <wrench_balancing/backend/cell_components.hpp>
 #include <wrench_balancing/core/angles.hpp>
 #include <wrench_balancing/motion/sliding_motion.hpp>
 
@@ -16,39 +16,11 @@ using backend::Fault;
 using backend::FaultKind;
 using backend::ObjectEvent;
 using backend::SimCellConfig;
+using backend::SimComponent;
 using robot::ReturnType;
 using robot::Time;
 
 constexpr std::size_t idx(int i) { return static_cast<std::size_t>(i); }
-
-// A component whose lifecycle is a plain state variable.
-template <typename Base>
-class SimComponent : public Base {
- public:
-  explicit SimComponent(std::string name) : name_(std::move(name)) {}
-  ReturnType configure() override {
-    state_ = robot::LifecycleState::kInactive;
-    return ReturnType::kOk;
-  }
-  ReturnType activate() override {
-    if (state_ == robot::LifecycleState::kUnconfigured) return ReturnType::kError;
-    state_ = robot::LifecycleState::kActive;
-    return ReturnType::kOk;
-  }
-  ReturnType deactivate() override {
-    state_ = robot::LifecycleState::kInactive;
-    return ReturnType::kOk;
-  }
-  robot::LifecycleState lifecycle_state() const noexcept override { return state_; }
-  std::string_view name() const noexcept override { return name_; }
-
- protected:
-  bool active() const noexcept { return state_ == robot::LifecycleState::kActive; }
-
- private:
-  std::string name_;
-  robot::LifecycleState state_ = robot::LifecycleState::kUnconfigured;
-};
 
 }  // namespace
 
@@ -64,11 +36,6 @@ struct MockCell::Impl {
     double force = 20.0;
     double target_force = 20.0;
     Time done_at = -1.0;  // pending request completes then
-  };
-  struct SensorSim {
-    robot::WrenchSample latest;
-    double next_sample = 0.0;
-    std::uint32_t sequence = 0;
   };
 
   class Arm final : public SimComponent<robot::Arm> {
@@ -157,7 +124,7 @@ struct MockCell::Impl {
     explicit TrayPose(Impl& sim) : SimComponent("camera"), sim_(sim) {}
     ReturnType read(robot::TrayPoseSample& s) noexcept override {
       if (!active()) return ReturnType::kError;
-      s = sim_.vision;
+      s = sim_.vision.latest;
       return ReturnType::kOk;
     }
 
@@ -191,9 +158,8 @@ struct MockCell::Impl {
   Time t = 0.0;
   std::array<ArmSim, 2> arms{};
   std::array<GripperSim, 2> grippers{};
-  std::array<SensorSim, 2> sensors{};
-  robot::TrayPoseSample vision;
-  double next_vision = 0.0;
+  std::array<backend::SensorChannel, 2> sensors{};
+  backend::VisionChannel vision;
   std::size_t next_event = 0;
   std::size_t rejected_references = 0;
   CellTruth truth;
@@ -207,19 +173,6 @@ struct MockCell::Impl {
   RigidTransform X_L7_G = RigidTransform::Identity();  // link 7 -> TCP
   std::array<RigidTransform, 2> X_BS{RigidTransform::Identity(), RigidTransform::Identity()};
   std::array<RigidTransform, 2> X_TG{RigidTransform::Identity(), RigidTransform::Identity()};
-
-  bool fault_active(FaultKind kind, int arm) const {
-    for (const auto& f : config.faults) {
-      if (f.kind == kind && (f.arm == arm || arm < 0) && t >= f.start && t < f.end) return true;
-    }
-    return false;
-  }
-  const Fault* find_fault(FaultKind kind, int arm) const {
-    for (const auto& f : config.faults) {
-      if (f.kind == kind && (f.arm == arm || arm < 0) && t >= f.start && t < f.end) return &f;
-    }
-    return nullptr;
-  }
 
   Vector3 p_T3(const planning::ContactWaypoint& w) const {
     return Vector3(w.p_T.x(), w.p_T.y(), 0);
@@ -354,63 +307,21 @@ struct MockCell::Impl {
     }
   }
 
+  // The sensor model is the shared one; the mock's noiseless reading is the wrench model's
+  // load at the true contacts, synthesised through the inverse of the preprocessing.
   void sample_sensors() {
-    std::normal_distribution<double> n01(0.0, 1.0);
     for (int i = 0; i < 2; ++i) {
-      SensorSim& s = sensors[idx(i)];
-      if (t + 1e-12 < s.next_sample) continue;
-      s.next_sample += 1.0 / config.sensor_rate;
-      if (fault_active(FaultKind::kSensorDropout, i)) {
-        s.latest.status = robot::SampleStatus::kMissing;
-        continue;
-      }
-      if (fault_active(FaultKind::kStaleSensor, i)) continue;  // the old sample stays
       const Vector3 f = i == 0 ? truth.wrenches.f1 : truth.wrenches.f2;
       const Vector3 tau = i == 0 ? truth.wrenches.tau1 : truth.wrenches.tau2;
-      estimation::ToolParameters tool = config.tools[idx(i)];
-      if (const Fault* drift = find_fault(FaultKind::kBiasDrift, i)) {
-        tool.bias_S.force().z() += drift->magnitude * (t - drift->start);
-      }
-      Wrench reading = estimation::synthesize_raw_reading(
-          Wrench(f, tau), p_T3(truth.contacts[idx(i)]), X_BS[idx(i)], config.X_BT, tool);
-      reading.force() += config.force_noise * Vector3(n01(rng), n01(rng), n01(rng));
-      reading.torque() += config.torque_noise * Vector3(n01(rng), n01(rng), n01(rng));
-      if (const Fault* spike = find_fault(FaultKind::kSensorSpike, i)) {
-        reading.force().z() += spike->magnitude;
-      }
-      if (fault_active(FaultKind::kSensorNaN, i)) {
-        reading.force().x() = std::numeric_limits<double>::quiet_NaN();
-      }
-      s.latest.stamp = t;
-      s.latest.sequence = ++s.sequence;
-      s.latest.status = fault_active(FaultKind::kSensorFault, i) ? robot::SampleStatus::kFault
-                                                                 : robot::SampleStatus::kOk;
-      s.latest.F_S = reading;
+      backend::sample_sensor(
+          sensors[idx(i)], i, t, config, rng, [&](const estimation::ToolParameters& tool) {
+            return estimation::synthesize_raw_reading(Wrench(f, tau), p_T3(truth.contacts[idx(i)]),
+                                                      X_BS[idx(i)], config.X_BT, tool);
+          });
     }
   }
 
-  void sample_vision() {
-    if (t + 1e-12 < next_vision) return;
-    next_vision += 1.0 / config.vision_rate;
-    if (fault_active(FaultKind::kVisionDropout, -1)) return;
-    std::normal_distribution<double> n01(0.0, 1.0);
-    RigidTransform X = config.X_BT;
-    X.translation() += config.vision_position_noise * Vector3(n01(rng), n01(rng), n01(rng));
-    const Vector3 w = config.vision_rotation_noise * Vector3(n01(rng), n01(rng), n01(rng));
-    X.linear() =
-        (Eigen::AngleAxisd(w.norm(), w.norm() > 0 ? Vector3(w.normalized()) : Vector3::UnitZ()) *
-         X.linear())
-            .eval();
-    if (const Fault* offset = find_fault(FaultKind::kTrayPoseOffset, -1)) {
-      X.translation() += offset->magnitude * offset->direction3.normalized();
-    }
-    vision.stamp = t;
-    vision.valid = true;
-    vision.X_BT = X;
-    vision.covariance.setZero();
-    vision.covariance.diagonal().head<3>().setConstant(std::pow(config.vision_position_noise, 2));
-    vision.covariance.diagonal().tail<3>().setConstant(std::pow(config.vision_rotation_noise, 2));
-  }
+  void sample_vision() { backend::sample_vision(vision, t, config.X_BT, config, rng); }
 
   void step(double dt) {
     t += dt;
@@ -430,8 +341,8 @@ MockCell::MockCell(const SimCellConfig& config) : impl_(std::make_unique<Impl>(c
   config.tray.validate();
   config.gripper.validate();
   if (!(config.physics_dt > 0.0) || !(config.sensor_rate > 0.0) || !(config.vision_rate > 0.0)) {
-    throw_invalid_argument("SimCellConfig", "physics_dt/sensor_rate/vision_rate",
-                           config.physics_dt, "must be positive");
+    throw_invalid_argument("SimCellConfig", "physics_dt/sensor_rate/vision_rate", config.physics_dt,
+                           "must be positive");
   }
   Impl& s = *impl_;
   s.clock = std::make_unique<Impl::Clock>(*this);
