@@ -412,7 +412,11 @@ struct MujocoCell::Impl {
       mj_step(m.get(), d.get());
       ++steps;
     }
-    mj_forward(m.get(), d.get());  // contacts, forces and sensors of the new state
+    // Contacts, forces, sensors and body poses are those mj_step computed before its last
+    // integration, with the flanges where they were set: a consistent state 1 substep old. An
+    // mj_forward here would evaluate the welds with the grippers integrated one substep past
+    // their flanges and read a phantom force proportional to their speed (measured: 2.55 N for
+    // a 0.23 kg gripper at 0.05 m/s).
   }
 
   int gripper_of_pad(int geom) const {
