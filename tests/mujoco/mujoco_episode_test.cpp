@@ -67,10 +67,10 @@ TEST(MujocoEpisode, BalancesTheMugOnThePaperTray) {
   EXPECT_EQ(ep.final_truth.collisions, 0);
 }
 
-// Welded grippers (MujocoOptions::welded_grippers) move with real velocities; with them the
-// measured wrench of a sliding arm grows with its speed beyond the contact forces and the
-// safety monitor stops the slide (docs/mujoco.md, "Limitations"). This pins that behaviour:
-// the arms stop and the tray is kept.
+// Welded grippers (MujocoOptions::welded_grippers) move with real velocities, so a sliding
+// finger's friction drags the tray: the holding grasp then carries a yaw torque, and the
+// Balancer's safety monitor stops a slide on the torque limit (docs/mujoco.md, "Limitations").
+// This pins that behaviour: the arms stop and the tray is kept.
 TEST(MujocoEpisode, WeldedGrippersStopSafelyAtTheFirstSlide) {
   const scenario::Scenario s = scenario::load_scenario_string(kScenario, "<test>");
   RunConfiguration r = configure(s);

@@ -8,10 +8,11 @@
 /// the simulated tray body's pose with the mock's noise and rate.
 ///
 /// The arms are kinematic: each arm's joints follow their references with the mock's
-/// first-order lag, and a mocap body follows the forward kinematics of its wrist sensor frame;
-/// the gripper is a free body welded to it, so it moves with real velocities and its fingers
-/// rub on the tray. Each gripper's lower finger is rigid, the upper one slides on a joint pushed
-/// by a force actuator carrying the grip force.
+/// first-order lag, and a mocap body follows the forward kinematics of its wrist sensor frame.
+/// The gripper hangs from it on a spring along the tray normal (the arm's compliance), either
+/// rigidly (default) or as a free body welded to it (MujocoOptions::welded_grippers). Each
+/// gripper's lower finger is rigid, the upper one slides on a joint pushed by a force actuator
+/// carrying the grip force.
 ///
 /// MuJoCo's headers stay inside src/mujoco (pimpl).
 
