@@ -39,7 +39,8 @@ struct MujocoOptions {
   double contact_time_constant = 0.004;
   /// Mass of each upper (moving) finger [kg]; part of the tool mass of SimCellConfig::tools.
   double finger_mass = 0.02;
-  /// Mass of the sensor housing between the arm's flange and the sensor [kg] (not measured).
+  /// Mass of the sensor housing between the arm's flange and the sensor [kg] (not measured;
+  /// welded grippers only).
   double housing_mass = 0.05;
   /// true: each gripper is a free body welded to its arm's mocap flange (it moves with real
   /// velocities, so sliding fingers drag the tray); false: it hangs rigidly from the mocap
