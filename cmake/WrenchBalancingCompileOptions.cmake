@@ -19,6 +19,12 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(wrench_balancing_warnings INTERFACE
     -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion
     $<$<BOOL:${WRENCH_BALANCING_WARNINGS_AS_ERRORS}>:-Werror>)
+  # GCC 12 with -fsanitize=address reports -Wmaybe-uninitialized inside libstdc++ (<regex>'s
+  # std::function copies) where nothing is uninitialized; the warning stays on, and an error,
+  # in the unsanitized builds.
+  if(WRENCH_BALANCING_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(wrench_balancing_warnings INTERFACE -Wno-error=maybe-uninitialized)
+  endif()
   if(WRENCH_BALANCING_SANITIZE)
     target_compile_options(wrench_balancing_sanitizers INTERFACE
       -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

@@ -14,6 +14,11 @@ set(WB_TESTS_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 #     builds <name>_test from tests/<area>/*_test.cpp; its tests are named "<name>.<Suite>.<Test>"
 #     and carry the label <name>.
 option(WRENCH_BALANCING_TEST_PCH "Precompile GoogleTest and Eigen for the test executables" ON)
+# Unity builds: each test executable compiles its sources in batches of a few files, so the
+# headers they share (Eigen, the library's) are parsed once per batch instead of once per file.
+# Test files therefore keep their file-local names distinct within an executable.
+option(WRENCH_BALANCING_TEST_UNITY "Compile the test sources in unity batches" ON)
+set(WRENCH_BALANCING_TEST_UNITY_BATCH 4 CACHE STRING "Test sources per unity batch")
 if(WRENCH_BALANCING_TEST_PCH)
   add_library(wrench_balancing_test_pch OBJECT "${WB_TESTS_DIR}/support/pch.cpp")
   target_link_libraries(wrench_balancing_test_pch PRIVATE wrench_balancing::core GTest::gtest)
@@ -42,6 +47,10 @@ function(wrench_balancing_add_tests name)
   target_compile_definitions(${name}_test PRIVATE
     WRENCH_BALANCING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   wrench_balancing_use_warnings(${name}_test)
+  if(WRENCH_BALANCING_TEST_UNITY)
+    set_target_properties(${name}_test PROPERTIES
+      UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${WRENCH_BALANCING_TEST_UNITY_BATCH})
+  endif()
   if(WRENCH_BALANCING_TEST_PCH)
     target_precompile_headers(${name}_test REUSE_FROM wrench_balancing_test_pch)
   endif()

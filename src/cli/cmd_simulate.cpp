@@ -154,6 +154,9 @@ void run_simulate(const SimulateArguments& args) {
     out["simulated_time_s"] = ep.simulated_time;
     out["wall_time_ms"] = ep.wall_time_ms;
     out["dropped"] = ep.dropped;
+    // Finger or gripper contacts with an object or the other gripper, as the cell measured them.
+    out["collisions"] = ep.final_truth.collisions;
+    if (ep.final_truth.collisions > 0) out["last_collision"] = ep.final_truth.last_collision;
     Json requests = Json::array();
     for (const auto& r : ep.requests) {
       Json j;
@@ -211,6 +214,10 @@ void run_simulate(const SimulateArguments& args) {
             << " N of " << fmt(limit, 2) << " N";
   if (ep.dropped) std::cout << " -- the tray was dropped: " << ep.final_truth.failure;
   std::cout << "\n";
+  if (ep.final_truth.collisions > 0) {
+    std::cout << "collisions: " << ep.final_truth.collisions << " (last: "
+              << ep.final_truth.last_collision << ")\n";
+  }
   for (const auto& f : files) std::cout << "wrote " << f << "\n";
 }
 

@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <stdexcept>
+#include <string>
 
 #include <wrench_balancing/backend/cell_components.hpp>
 #include <wrench_balancing/core/angles.hpp>
 #include <wrench_balancing/motion/sliding_motion.hpp>
+#include <wrench_balancing/planning/footprint.hpp>
 
 namespace wrench_balancing::mock {
 namespace {
@@ -163,6 +166,7 @@ struct MockCell::Impl {
   std::size_t next_event = 0;
   std::size_t rejected_references = 0;
   CellTruth truth;
+  std::map<std::string, bool> touching;  ///< per collision pair: touching on the last step
   std::array<Arm, 2> arm_components;
   std::array<Gripper, 2> gripper_components;
   std::array<Sensor, 2> sensor_components;
@@ -278,6 +282,39 @@ struct MockCell::Impl {
     }
   }
 
+  // Collisions, measured with the physical gripper: each gripper's finger body and palm (the
+  // fingertips tip_beyond_tcp past its contact point) against every object and against the other
+  // gripper. Counted once per contact episode; a collision does not stop the run (the report and
+  // the JSON say it happened).
+  void check_collisions() {
+    std::array<std::array<model::Polygon2, 2>, 2> body;
+    for (int i = 0; i < 2; ++i) {
+      const auto& c = truth.contacts[idx(i)];
+      const Vector2 u(std::cos(c.theta), std::sin(c.theta));
+      body[idx(i)] = planning::gripper_footprint(config.gripper,
+                                                 c.p_T + config.gripper.tip_beyond_tcp * u, c.theta);
+    }
+    auto touches = [](const std::array<model::Polygon2, 2>& a, const model::Polygon2& b) {
+      return a[0].intersects(b) || a[1].intersects(b);
+    };
+    auto record = [&](const std::string& what, bool now_touching) {
+      bool& was = touching[what];
+      if (now_touching && !was) {
+        ++truth.collisions;
+        truth.last_collision = what + " at t = " + std::to_string(t) + " s";
+      }
+      was = now_touching;
+    };
+    for (int i = 0; i < 2; ++i) {
+      for (const auto& o : truth.objects) {
+        record("gripper " + std::to_string(i + 1) + " touched object '" + o.name + "'",
+               touches(body[idx(i)], o.footprint));
+      }
+    }
+    record("the grippers touched each other",
+           touches(body[0], body[1][0]) || touches(body[0], body[1][1]));
+  }
+
   void update_loads() {
     const Vector3 g_T = config.X_BT.linear().transpose() * Vector3(0, 0, -kStandardGravity);
     truth.load = model::combined_load(config.tray, truth.objects, g_T);
@@ -340,6 +377,7 @@ struct MockCell::Impl {
     update_kinematics();
     step_grippers();
     step_contacts(dt);
+    check_collisions();
     update_loads();
     sample_sensors();
     sample_vision();

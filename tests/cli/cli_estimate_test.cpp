@@ -24,11 +24,7 @@ using testing::run_cli;
 const char* kHeader =
     "t,f1x,f1y,f1z,tau1x,tau1y,tau1z,f2x,f2y,f2z,tau2x,tau2y,tau2z,p1x,p1y,p1z,p2x,p2y,p2z";
 
-std::string write_file(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
-  std::ofstream(path) << text;
-  return path;
-}
+using testing::write_file;
 
 std::string row(double t, const Vector3& f1, const Vector3& tau1, const Vector3& f2,
                 const Vector3& tau2, const Vector3& p1, const Vector3& p2) {

@@ -20,7 +20,7 @@ namespace {
 
 using testing::run_cli;
 
-const char* const kScenario = R"(name: cli plan motion test
+const char* const kMotionScenario = R"(name: cli plan motion test
 tray: {size: [0.30, 0.20], thickness: 0.002}
 load: {com: [0.03, 0.02, 0.0], mass: 0.4}
 grasps:
@@ -30,11 +30,7 @@ grasps:
 planning: {resolution: 0.01, angle_resolution_deg: 10}
 )";
 
-std::string write_file(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
-  std::ofstream(path) << text;
-  return path;
-}
+using testing::write_file;
 
 /// A CSV file as a header and rows of numbers.
 struct Csv {
@@ -73,7 +69,7 @@ motion::JointVector json_joints(const nlohmann::json& j) {
 }
 
 TEST(CliPlanMotion, ReportsEachArmsTrajectoryAndWritesTheJointStream) {
-  const std::string scenario = write_file("plan_motion.yaml", kScenario);
+  const std::string scenario = write_file("plan_motion.yaml", kMotionScenario);
   const std::string csv_path = ::testing::TempDir() + "plan_motion.csv";
   const auto run = run_cli({"plan", "--scenario", scenario, "--target1", "-0.06", "0.09",
                             "--target2", "0.12", "-0.01", "--trajectory-csv", csv_path});
@@ -167,7 +163,7 @@ TEST(CliPlanMotion, ReportsEachArmsTrajectoryAndWritesTheJointStream) {
 }
 
 TEST(CliPlanMotion, TrajectoryCsvWithoutMotionIsAUsageError) {
-  const std::string scenario = write_file("plan_motion_none.yaml", kScenario);
+  const std::string scenario = write_file("plan_motion_none.yaml", kMotionScenario);
   const auto run =
       run_cli({"plan", "--scenario", scenario, "--target1", "-0.06", "0.09", "--target2", "0.12",
                "-0.01", "--no-motion", "--trajectory-csv", ::testing::TempDir() + "none.csv"});
@@ -178,7 +174,7 @@ TEST(CliPlanMotion, TrajectoryCsvWithoutMotionIsAUsageError) {
 TEST(CliPlanMotion, AnUnreachableGraspIsReportedPerArmWithoutFailingThePlan) {
   // The far (-y) long edge is out of the YuMi's reach at the default tray pose
   // (docs/motion.md): the DMG plan exists, the motion of the arm sent there does not.
-  const std::string scenario = write_file("plan_motion_far.yaml", kScenario);
+  const std::string scenario = write_file("plan_motion_far.yaml", kMotionScenario);
   // The paper's ordering: this move would overload arm 2 (limit 2.65 N), which load-aware
   // ordering refuses before any motion is planned.
   const auto run = run_cli({"plan", "--scenario", scenario, "--target1", "-0.06", "-0.095",

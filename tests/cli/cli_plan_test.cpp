@@ -15,18 +15,9 @@ namespace {
 
 using testing::run_cli;
 
-std::string write_file(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
-  std::ofstream(path) << text;
-  return path;
-}
+using testing::write_file;
 
-std::string read_file(const std::string& path) {
-  std::ifstream file(path);
-  std::stringstream s;
-  s << file.rdbuf();
-  return s.str();
-}
+using testing::read_file;
 
 const char* const kScenario = R"(name: cli plan test
 tray: {size: [0.30, 0.20]}
@@ -111,6 +102,25 @@ TEST(CliPlan, UnreachableTargetReportsTheStatusInJson) {
   const auto out = nlohmann::json::parse(run.out);
   EXPECT_EQ(out.at("status"), "infeasible");
   EXPECT_NE(out.at("message").get<std::string>().find("p1*"), std::string::npos);
+}
+
+TEST(CliPlan, PlanAndSimulateJudgeArmLoadsByTheSameLimit) {
+  // One mapping from a scenario to every configuration: for every shipped scenario, `plan` and
+  // `simulate` report the same arm load limit, (payload - gripper mass) x g.
+  const std::string dir = std::string(WRENCH_BALANCING_SOURCE_DIR) + "/examples/scenarios/";
+  for (const char* name :
+       {"paper_force_balancing.yaml", "paper_torque_balancing.yaml", "paper_both.yaml"}) {
+    SCOPED_TRACE(name);
+    const auto plan = run_cli({"plan", "--scenario", dir + name, "--no-motion"});
+    ASSERT_EQ(plan.exit_code, 0) << plan.err;
+    const auto sim = run_cli({"simulate", "--scenario", dir + name, "--json", "--out",
+                              ::testing::TempDir() + "limit_check"});
+    ASSERT_EQ(sim.exit_code, 0) << sim.err;
+    const double plan_limit = nlohmann::json::parse(plan.out)["arm_load_limit_n"].get<double>();
+    const double sim_limit = nlohmann::json::parse(sim.out)["arm_load_limit_n"].get<double>();
+    EXPECT_DOUBLE_EQ(plan_limit, sim_limit);
+    EXPECT_NEAR(plan_limit, (0.5 - 0.23) * 9.80665, 1e-9);
+  }
 }
 
 }  // namespace

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 namespace wrench_balancing::testing {
 
 struct CliRun {
@@ -55,6 +57,21 @@ inline CliRun run_cli(const std::vector<std::string>& args) {
   run.err = ss.str();
   std::remove(err_path.c_str());
   return run;
+}
+
+/// Writes `text` to a file `name` in GoogleTest's temporary directory; returns its path.
+inline std::string write_file(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+/// The whole content of a file ("" when it cannot be read).
+inline std::string read_file(const std::string& path) {
+  std::ifstream file(path);
+  std::stringstream s;
+  s << file.rdbuf();
+  return s.str();
 }
 
 }  // namespace wrench_balancing::testing

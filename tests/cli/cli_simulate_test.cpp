@@ -16,12 +16,7 @@ namespace {
 
 using testing::run_cli;
 
-std::string read_file(const std::string& path) {
-  std::ifstream file(path);
-  std::stringstream s;
-  s << file.rdbuf();
-  return s.str();
-}
+using testing::read_file;
 
 TEST(CliSimulate, RunsAnExampleScenarioAndWritesWellFormedPictures) {
   const std::string out_dir = ::testing::TempDir() + "simulate_out";

@@ -19,16 +19,16 @@
 namespace wrench_balancing::estimation {
 namespace {
 
-const Vector3 kP1(-0.14, 0.0, 0.0);
-const Vector3 kP2(0.14, 0.0, 0.0);
+const Vector3 kEdgeP1(-0.14, 0.0, 0.0);
+const Vector3 kEdgeP2(0.14, 0.0, 0.0);
 constexpr double kRate = 100.0;  // samples per second
 
 // Noise-free grasp wrenches for a load: the tray's equilibrium with equal grasp stiffness.
 ComMeasurement clean_measurement(const model::TrayLoad& load) {
-  const model::GraspStatics s = model::solve_grasp_statics(kP1, kP2, load.p_com, load.f_com);
+  const model::GraspStatics s = model::solve_grasp_statics(kEdgeP1, kEdgeP2, load.p_com, load.f_com);
   EXPECT_EQ(s.status, Status::kOk);
   const auto& w = s.grasp_wrench;
-  return ComMeasurement{w[0].force(), w[0].torque(), w[1].force(), w[1].torque(), kP1, kP2};
+  return ComMeasurement{w[0].force(), w[0].torque(), w[1].force(), w[1].torque(), kEdgeP1, kEdgeP2};
 }
 
 // Sensor noise: v/2 with v ~ N(0, 0.1 I) on each torque (the paper's R, exactly, on the

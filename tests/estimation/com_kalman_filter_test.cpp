@@ -77,6 +77,11 @@ Vector2 draw2(std::mt19937& rng, const Matrix2& L) {
   return L * Vector2(n(rng), n(rng));
 }
 
+// The least-squares solution of C s = z for a 3 x 2 C of full rank, by the normal equations.
+Vector2 least_squares(const Matrix32& C, const Vector3& z) {
+  return inverse2(C.transpose() * C) * (C.transpose() * z);
+}
+
 // The paper's tray (186 g, COM at its centre) with a 200 g object at (0.06, 0.04).
 model::TrayLoad paper_load() {
   const model::TrayModel tray = model::TrayModel::paper_tray();
@@ -140,8 +145,8 @@ TEST(ComObservation, PaperFormPutsAPhysicalComHalfwayToTheGraspLine) {
     const ComObservation paper = make_observation(m, 0.5, MeasurementModel::kPaper);
     const ComObservation eq = make_observation(m, 0.5, MeasurementModel::kEquilibrium);
     // Both are exact in x (along the grasp line the COM is fixed by the forces) ...
-    const Vector2 s_paper = paper.C.colPivHouseholderQr().solve(paper.z);
-    const Vector2 s_eq = eq.C.colPivHouseholderQr().solve(eq.z);
+    const Vector2 s_paper = least_squares(paper.C, paper.z);
+    const Vector2 s_eq = least_squares(eq.C, eq.z);
     EXPECT_NEAR(s_eq.x(), c.x(), 1e-12);
     EXPECT_NEAR(s_eq.y(), c.y(), 1e-12);
     EXPECT_NEAR(s_paper.x(), c.x(), 1e-12);
@@ -289,7 +294,8 @@ TEST(ComKalmanFilter, NeesIsInsideThe95PercentBandOver100Runs) {
 TEST(ComKalmanFilter, WithZeroProcessNoiseEqualsBatchLeastSquares) {
   // Q = 0: the filter's estimate is the minimiser of
   //   (s - s0)^T P0^-1 (s - s0) + sum_k (z_k - C_k s)^T R^-1 (z_k - C_k s),
-  // solved here as one stacked weighted least-squares problem with a dynamic-size QR.
+  // solved here in one batch by its normal equations N s = b, N = P0^-1 + sum C^T R^-1 C (whose
+  // inverse is the posterior covariance), not recursively as the filter does.
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> u(-0.1, 0.1);
   ComKalmanFilterOptions options;
@@ -303,11 +309,9 @@ TEST(ComKalmanFilter, WithZeroProcessNoiseEqualsBatchLeastSquares) {
     ComKalmanFilter filter(options);
     const Matrix3 L = options.observation_covariance.llt().matrixL();
     const int n = 300;
-    Eigen::MatrixXd A(2 + 3 * n, 2);
-    Eigen::VectorXd y(2 + 3 * n);
     const Matrix2 W0 = options.initial_covariance.llt().matrixL().solve(Matrix2::Identity());
-    A.topRows<2>() = W0;
-    y.head<2>() = W0 * options.initial_estimate;
+    Matrix2 N = W0.transpose() * W0;
+    Vector2 b = N * options.initial_estimate;
     const Matrix3 W = L.inverse();  // whitening: W^T W = R^-1
     const Vector3 c(0.04, -0.03, 0.0);
     std::mt19937 rng2(5);
@@ -317,11 +321,12 @@ TEST(ComKalmanFilter, WithZeroProcessNoiseEqualsBatchLeastSquares) {
       const ComMeasurement m = simulate(p1, p2, c, f_com, draw(rng2, L));
       const auto r = filter.update(m, 0.01);
       ASSERT_EQ(r.status, ComUpdateStatus::kAccepted);
-      A.middleRows<3>(2 + 3 * k) = W * r.observation.C;
-      y.segment<3>(2 + 3 * k) = W * r.observation.z;
+      const Matrix32 A = W * r.observation.C;
+      N += A.transpose() * A;
+      b += A.transpose() * (W * r.observation.z);
     }
-    const Eigen::Vector2d batch = A.colPivHouseholderQr().solve(y);
-    const Eigen::Matrix2d batch_cov = (A.transpose() * A).inverse();
+    const Matrix2 batch_cov = inverse2(N);
+    const Vector2 batch = batch_cov * b;
     EXPECT_LT((filter.in_plane_estimate() - batch).norm(), 1e-10);
     EXPECT_LT((filter.covariance() - batch_cov).norm(), 1e-10 * batch_cov.norm());
   }

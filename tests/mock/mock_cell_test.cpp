@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include <wrench_balancing/estimation/ft_preprocessing.hpp>
 
@@ -49,7 +50,7 @@ Wrench measured_grasp_wrench(MockCell& sim, int i) {
   return out.F_G_T;
 }
 
-TEST(MockCell, PaperCellStartsOnItsGraspsWithTheWrenchModelsLoads) {
+TEST(MockCell, PaperCellStartsOnItsGraspsWithTheLoadsOfItsStatics) {
   backend::SimCellConfig config = backend::SimCellConfig::paper_cell();
   config.force_noise = 0.0;
   config.torque_noise = 0.0;
@@ -72,12 +73,38 @@ TEST(MockCell, PaperCellStartsOnItsGraspsWithTheWrenchModelsLoads) {
   robot::Cell c = sim.cell();
   activate_all(c);
   sim.advance_to(0.01);
-  // Noise-free sensors, preprocessed with the same tool model, give the true grasp wrench.
+  // Noise-free sensors, preprocessed with the same tool model, give the true grasp wrench (the
+  // tray's equilibrium, not eq. (4)/(6)).
   for (int i = 0; i < 2; ++i) {
     const Wrench w = measured_grasp_wrench(sim, i);
-    const Vector3 f_true = i == 0 ? truth.wrenches.f1 : truth.wrenches.f2;
-    EXPECT_LT((w.force() - f_true).norm(), 1e-3) << "arm " << i;
+    const Wrench& carried = truth.grasp_wrench[static_cast<std::size_t>(i)];
+    EXPECT_LT((w.force() - carried.force()).norm(), 1e-3) << "arm " << i;
+    EXPECT_LT((w.torque() - carried.torque()).norm(), 1e-4) << "arm " << i;
   }
+}
+
+TEST(MockCell, AFingerOnAnObjectIsACollision) {
+  // A 2 cm block right where arm 1's fingers pinch the tray (contact at (-0.13, 0), fingertips
+  // 6 mm further in): one collision, named, counted once however long it lasts.
+  backend::SimCellConfig config = backend::SimCellConfig::paper_cell();
+  config.objects.push_back(
+      model::PlacedObject::box("block", Vector2(-0.115, 0.0), 0.02, 0.02, 0.02, 0.05));
+  MockCell sim(config);
+  robot::Cell c = sim.cell();
+  activate_all(c);
+  sim.advance_to(0.5);
+  EXPECT_EQ(sim.truth().collisions, 1);
+  EXPECT_NE(sim.truth().last_collision.find("gripper 1 touched object 'block'"), std::string::npos)
+      << sim.truth().last_collision;
+  // Clear of the fingers: nothing.
+  backend::SimCellConfig clear = backend::SimCellConfig::paper_cell();
+  clear.objects.push_back(
+      model::PlacedObject::box("block", Vector2(0.0, 0.05), 0.02, 0.02, 0.02, 0.05));
+  MockCell sim2(clear);
+  robot::Cell c2 = sim2.cell();
+  activate_all(c2);
+  sim2.advance_to(0.5);
+  EXPECT_EQ(sim2.truth().collisions, 0) << sim2.truth().last_collision;
 }
 
 TEST(MockCell, ObjectEventsShiftTheLoad) {

@@ -11,11 +11,11 @@ namespace wrench_balancing::model {
 namespace {
 
 // The example of docs/conventions.md: grasps on the x axis, COM 4 cm beside the grasp line.
-const Vector3 kP1(-0.15, 0.0, 0.0), kP2(0.15, 0.0, 0.0), kCom(0.0, 0.04, 0.0);
+const Vector3 kAxisP1(-0.15, 0.0, 0.0), kAxisP2(0.15, 0.0, 0.0), kCom(0.0, 0.04, 0.0);
 const Vector3 kLoad(0.0, 0.0, -2.0);
 
 TEST(GraspStatics, EqualGraspsShareTheMomentAboutTheGraspLineEvenly) {
-  const GraspStatics s = solve_grasp_statics(kP1, kP2, kCom, kLoad);
+  const GraspStatics s = solve_grasp_statics(kAxisP1, kAxisP2, kCom, kLoad);
   ASSERT_EQ(s.status, Status::kOk);
   // By hand: the load's moment about the x axis is 0.04 m * -2 N = -0.08 N m; two equal grasps
   // on that axis resist it with their rotational springs only, -0.04 N m each. The forces are
@@ -27,10 +27,10 @@ TEST(GraspStatics, EqualGraspsShareTheMomentAboutTheGraspLineEvenly) {
     EXPECT_NEAR(w.force().z(), -1.0, 1e-12);
   }
   // The paper's eq. (4)/(6) gives each arm the whole -0.08 N m: twice the load's moment.
-  const WrenchModelQuantities q = evaluate(kP1, kP2, kCom, kLoad).quantities;
+  const WrenchModelQuantities q = evaluate(kAxisP1, kAxisP2, kCom, kLoad).quantities;
   EXPECT_NEAR(q.tau1.x(), -0.08, 1e-12);
   EXPECT_NEAR(q.tau2.x(), -0.08, 1e-12);
-  const Wrench paper_residual = equilibrium_residual(kP1, Wrench(q.f1, q.tau1), kP2,
+  const Wrench paper_residual = equilibrium_residual(kAxisP1, Wrench(q.f1, q.tau1), kAxisP2,
                                                      Wrench(q.f2, q.tau2), kCom, kLoad);
   EXPECT_NEAR(paper_residual.torque().x(), -0.08, 1e-12);
 }
@@ -38,7 +38,7 @@ TEST(GraspStatics, EqualGraspsShareTheMomentAboutTheGraspLineEvenly) {
 TEST(GraspStatics, StifferGraspTakesMoreInProportion) {
   std::array<GraspStiffness, 2> k{};
   k[0].rotational = 30.0;  // three times arm 2's
-  const GraspStatics s = solve_grasp_statics(kP1, kP2, kCom, kLoad, k);
+  const GraspStatics s = solve_grasp_statics(kAxisP1, kAxisP2, kCom, kLoad, k);
   ASSERT_EQ(s.status, Status::kOk);
   EXPECT_NEAR(s.grasp_wrench[0].torque().x(), -0.08 * 30.0 / 40.0, 1e-12);
   EXPECT_NEAR(s.grasp_wrench[1].torque().x(), -0.08 * 10.0 / 40.0, 1e-12);
@@ -79,19 +79,19 @@ TEST(GraspStatics, ForcesFollowTheLeverRuleWhenGraspsAreTranslationallyStiff) {
   std::array<GraspStiffness, 2> k{};
   for (GraspStiffness& g : k) g.translational = 1e9;
   const Vector3 c(0.05, 0.0, 0.0);
-  const GraspStatics s = solve_grasp_statics(kP1, kP2, c, kLoad, k);
-  const WrenchModelQuantities q = evaluate(kP1, kP2, c, kLoad).quantities;
+  const GraspStatics s = solve_grasp_statics(kAxisP1, kAxisP2, c, kLoad, k);
+  const WrenchModelQuantities q = evaluate(kAxisP1, kAxisP2, c, kLoad).quantities;
   EXPECT_NEAR(s.grasp_wrench[0].force().z(), q.f1.z(), 1e-6);
   EXPECT_NEAR(s.grasp_wrench[1].force().z(), q.f2.z(), 1e-6);
 }
 
 TEST(GraspStatics, BadInputIsRefused) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(solve_grasp_statics(Vector3(nan, 0, 0), kP2, kCom, kLoad).status,
+  EXPECT_EQ(solve_grasp_statics(Vector3(nan, 0, 0), kAxisP2, kCom, kLoad).status,
             Status::kInvalidInput);
   std::array<GraspStiffness, 2> k{};
   k[1].rotational = 0.0;
-  EXPECT_EQ(solve_grasp_statics(kP1, kP2, kCom, kLoad, k).status, Status::kInvalidInput);
+  EXPECT_EQ(solve_grasp_statics(kAxisP1, kAxisP2, kCom, kLoad, k).status, Status::kInvalidInput);
   EXPECT_THROW(k[1].validate("grasp_stiffness[1]"), std::invalid_argument);
   try {
     k[1].validate("grasp_stiffness[1]");

@@ -14,7 +14,7 @@ using namespace wrench_balancing::motion;
 using planning::Arm;
 using planning::ContactPath;
 
-constexpr double kThickness = 0.002;  // the paper tray's plate
+constexpr double kPlateThickness = 0.002;  // the paper tray's plate
 
 // Edge slides with the approach normal to the edge (as in the paper), for each arm: along its
 // own short edge, and round the corner onto the long edge nearest the robot (T's +y).
@@ -41,10 +41,10 @@ TEST_P(PathIkPerArm, EdgeSlidesSucceedWithoutJumps) {
   const RigidTransform X_BT = default_tray_pose();
   for (const ContactPath& path : edge_paths(arm)) {
     const GraspIkResult start =
-        solve_grasp_ik(model, arm, path.front(), X_BT, kThickness, JointVector::Zero());
+        solve_grasp_ik(model, arm, path.front(), X_BT, kPlateThickness, JointVector::Zero());
     ASSERT_EQ(start.status, Status::kOk);
     const auto contacts = interpolate_contact_path(path);
-    const auto poses = gripper_poses(contacts, X_BT, kThickness, start.flip);
+    const auto poses = gripper_poses(contacts, X_BT, kPlateThickness, start.flip);
     const PathIkResult r = solve_path_ik(solver, poses, start.q, {}, true);
     ASSERT_EQ(r.status, Status::kOk) << to_string(r.failure) << " at " << r.failed_index;
     ASSERT_EQ(r.q.size(), poses.size());
@@ -70,12 +70,12 @@ TEST(SolvePathIk, FlippingTheGripperMidPathIsAJump) {
   const RigidTransform X_BT = default_tray_pose();
   const ContactPath path{{Vector2(-0.14, -0.02), 0.0}, {Vector2(-0.14, 0.02), 0.0}};
   const auto contacts = interpolate_contact_path(path);
-  auto poses = gripper_poses(contacts, X_BT, kThickness, GraspFlip::kUp);
-  const auto flipped = gripper_poses(contacts, X_BT, kThickness, GraspFlip::kDown);
+  auto poses = gripper_poses(contacts, X_BT, kPlateThickness, GraspFlip::kUp);
+  const auto flipped = gripper_poses(contacts, X_BT, kPlateThickness, GraspFlip::kDown);
   const std::size_t half = poses.size() / 2;
   for (std::size_t k = half; k < poses.size(); ++k) poses[k] = flipped[k];  // turn over
   const GraspIkResult start =
-      solve_grasp_ik(model, Arm::kFirst, path.front(), X_BT, kThickness, JointVector::Zero());
+      solve_grasp_ik(model, Arm::kFirst, path.front(), X_BT, kPlateThickness, JointVector::Zero());
   ASSERT_EQ(start.status, Status::kOk);
   // Seed with the kUp solution of the first pose.
   const IkResult first = solver.solve(poses[0], start.q);
@@ -97,9 +97,9 @@ TEST(SolvePathIk, UnreachablePoseFailsWithItsIndex) {
   const RigidTransform X_BT = default_tray_pose();
   const ContactPath path{{Vector2(-0.14, -0.02), 0.0}, {Vector2(-0.14, 0.02), 0.0}};
   const GraspIkResult start =
-      solve_grasp_ik(model, Arm::kFirst, path.front(), X_BT, kThickness, JointVector::Zero());
+      solve_grasp_ik(model, Arm::kFirst, path.front(), X_BT, kPlateThickness, JointVector::Zero());
   ASSERT_EQ(start.status, Status::kOk);
-  auto poses = gripper_poses(interpolate_contact_path(path), X_BT, kThickness, start.flip);
+  auto poses = gripper_poses(interpolate_contact_path(path), X_BT, kPlateThickness, start.flip);
   poses[3].translation() += Vector3(1.5, 0.0, 0.0);  // 1.5 m further away
   PathIkOptions po;
   po.jump_retries = 2;
@@ -139,13 +139,13 @@ TEST(DefaultTrayPose, BothArmsReachTheirShortEdgeAndTheNearLongEdge) {
     int total = 0;
     for (double y = -0.09; y <= 0.0901; y += 0.015) {
       ++total;
-      reached += solve_grasp_ik(model, arm, {Vector2(x_edge, y), theta}, X_BT, kThickness,
+      reached += solve_grasp_ik(model, arm, {Vector2(x_edge, y), theta}, X_BT, kPlateThickness,
                                 JointVector::Zero(), o)
                      .status == Status::kOk;
     }
     for (double x = -0.13; x <= 0.1301; x += 0.02) {
       ++total;
-      reached += solve_grasp_ik(model, arm, {Vector2(x, 0.09), -kPi / 2}, X_BT, kThickness,
+      reached += solve_grasp_ik(model, arm, {Vector2(x, 0.09), -kPi / 2}, X_BT, kPlateThickness,
                                 JointVector::Zero(), o)
                      .status == Status::kOk;
     }

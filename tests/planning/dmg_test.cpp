@@ -12,10 +12,10 @@
 namespace wrench_balancing::planning {
 namespace {
 
-const model::GripperModel kGripper = model::GripperModel::yumi_smart_gripper();
+using testing::kGripper;
 
 // The paper tray at 10 mm (the tests run in Debug and under sanitizers; the default is 5 mm).
-const Dmg& paper_dmg() { return testing::paper_tray_dmg_1cm(); }
+using testing::paper_dmg;
 
 double depth(const model::TrayModel& tray, const Vector2& p) {
   return -tray.outline.signed_distance(p);

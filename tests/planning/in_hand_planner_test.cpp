@@ -12,7 +12,7 @@
 namespace wrench_balancing::planning {
 namespace {
 
-const model::GripperModel kGripper = model::GripperModel::yumi_smart_gripper();
+using testing::kGripper;
 
 DmgOptions coarse() {
   DmgOptions options;
@@ -20,7 +20,7 @@ DmgOptions coarse() {
   return options;
 }
 
-const Dmg& paper_dmg() { return testing::paper_tray_dmg_1cm(); }
+using testing::paper_dmg;
 
 // Only a strip along the bottom edge is graspable: grippers cannot pass each other there.
 const Dmg& corridor_dmg() {

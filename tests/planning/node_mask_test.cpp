@@ -20,7 +20,7 @@
 namespace wrench_balancing::planning {
 namespace {
 
-const model::GripperModel kGripper = model::GripperModel::yumi_smart_gripper();
+using testing::kGripper;
 
 class NodeMaskTest : public ::testing::Test {
  protected:

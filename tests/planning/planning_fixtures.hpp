@@ -8,6 +8,9 @@
 
 namespace wrench_balancing::planning::testing {
 
+/// The YuMi SmartGripper, the gripper of every planning test.
+inline const model::GripperModel kGripper = model::GripperModel::yumi_smart_gripper();
+
 /// The paper's 300 x 200 mm tray for the YuMi gripper at 1 cm resolution, 72 angle samples.
 inline const Dmg& paper_tray_dmg_1cm() {
   static const Dmg dmg = [] {
@@ -18,6 +21,9 @@ inline const Dmg& paper_tray_dmg_1cm() {
   }();
   return dmg;
 }
+
+/// Short name for the graph most tests plan on.
+inline const Dmg& paper_dmg() { return paper_tray_dmg_1cm(); }
 
 /// The paper tray with two 2 cm walls on the top face across the edge band at y = 0, from each
 /// short end inwards: they cut the band into separate components.

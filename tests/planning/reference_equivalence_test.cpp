@@ -20,7 +20,7 @@
 namespace wrench_balancing::planning {
 namespace {
 
-const model::GripperModel kGripper = model::GripperModel::yumi_smart_gripper();
+using testing::kGripper;
 
 // The paper tray at 1 cm (as the other planning tests; the search code does not depend on the
 // resolution), built once for the suite.

@@ -12,7 +12,7 @@
 namespace wrench_balancing::planning {
 namespace {
 
-const model::GripperModel kGripper = model::GripperModel::yumi_smart_gripper();
+using testing::kGripper;
 
 const Dmg& coarse_dmg() { return testing::paper_tray_dmg_1cm(); }
 

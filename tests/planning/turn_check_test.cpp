@@ -15,7 +15,7 @@
 namespace wrench_balancing::planning {
 namespace {
 
-const model::GripperModel kGripper = model::GripperModel::yumi_smart_gripper();
+using testing::kGripper;
 
 // Turns of a path: maximal runs of waypoints at one contact point. For each, true when the
 // footprint at an angle sample on the turn's arc meets an obstacle polygon.

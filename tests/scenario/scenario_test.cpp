@@ -11,7 +11,7 @@
 namespace wrench_balancing::scenario {
 namespace {
 
-const std::string kExamples = std::string(WRENCH_BALANCING_SOURCE_DIR) + "/examples/scenarios/";
+const std::string kExampleDir = std::string(WRENCH_BALANCING_SOURCE_DIR) + "/examples/scenarios/";
 
 // The error a scenario text raises ("no error" when it loads).
 ScenarioError error_of(const std::string& text) {
@@ -27,7 +27,7 @@ TEST(Scenario, ExampleFilesLoadAndSolve) {
   for (const char* name :
        {"paper_force_balancing.yaml", "paper_torque_balancing.yaml", "paper_both.yaml"}) {
     SCOPED_TRACE(name);
-    const Scenario s = load_scenario_file(kExamples + name);
+    const Scenario s = load_scenario_file(kExampleDir + name);
     const optimization::BalancingProblem problem = s.balancing_problem();
     const optimization::BalancingResult r =
         optimization::solve_global(problem, s.multistart_options());
@@ -38,7 +38,7 @@ TEST(Scenario, ExampleFilesLoadAndSolve) {
 }
 
 TEST(Scenario, FieldsLandWhereDocumented) {
-  const Scenario s = load_scenario_file(kExamples + "paper_both.yaml");
+  const Scenario s = load_scenario_file(kExampleDir + "paper_both.yaml");
   EXPECT_EQ(s.name, "paper_both");
   EXPECT_NEAR(s.tray.outline.area(), 0.06, 1e-12);
   EXPECT_DOUBLE_EQ(s.tray.mass, 0.186);

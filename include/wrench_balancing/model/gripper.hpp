@@ -24,6 +24,10 @@ struct GripperModel {
   double max_grip_force = 20.0;     ///< hold force limit [N]
   double min_grip_force = 0.0;      ///< [N]
   double mass = 0.230;              ///< [kg]
+  /// How far the fingertips reach beyond the TCP (the pads' contact centre) along z_G [m]
+  /// (docs/motion.md). The simulated cells place the physical fingers with it; the DMG's
+  /// footprint still takes the contact point as the tip (issue: one gripper geometry).
+  double tip_beyond_tcp = 0.006;
 
   /// The YuMi SmartGripper.
   static GripperModel yumi_smart_gripper() { return GripperModel{}; }
@@ -42,6 +46,10 @@ struct GripperModel {
     positive("palm_width", palm_width);
     positive("max_opening", max_opening);
     positive("max_grip_force", max_grip_force);
+    if (!(tip_beyond_tcp >= 0.0) || !(tip_beyond_tcp < finger_length)) {
+      throw_invalid_argument("GripperModel", "tip_beyond_tcp", tip_beyond_tcp,
+                             "must be in [0, finger_length)");
+    }
     if (!(min_grip_force >= 0.0) || min_grip_force > max_grip_force) {
       throw_invalid_argument("GripperModel", "min_grip_force", min_grip_force,
                              "must be in [0, max_grip_force]");
