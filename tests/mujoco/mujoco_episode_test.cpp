@@ -4,7 +4,6 @@
 
 #include <cstdio>
 
-#include <cstdlib>
 #include <wrench_balancing/mujoco/mujoco_cell.hpp>
 #include <wrench_balancing/sim/episode.hpp>
 
@@ -86,30 +85,6 @@ TEST(MujocoEpisode, WeldedGrippersStopSafelyAtTheFirstSlide) {
   ASSERT_FALSE(ep.dropped) << ep.final_truth.failure;
   EXPECT_TRUE(ep.outcome == EpisodeOutcome::kBalanced || ep.outcome == EpisodeOutcome::kAborted)
       << to_string(ep.outcome);
-}
-
-// Experiment: the same episode with the cell's physics settings from the environment.
-TEST(MujocoEpisode, Experiment) {
-  if (std::getenv("WB_MJ_EXPERIMENT") == nullptr) GTEST_SKIP();
-  const scenario::Scenario s = scenario::load_scenario_string(kScenario, "<test>");
-  RunConfiguration r = configure(s);
-  mujoco::MujocoOptions o;
-  if (const char* v = std::getenv("WB_MU")) o.pad_friction = std::atof(v);
-  if (const char* v = std::getenv("WB_TAU")) r.cell.arm_time_constant = std::atof(v);
-  if (const char* v = std::getenv("WB_HOUSING")) o.housing_mass = std::atof(v);
-  if (const char* v = std::getenv("WB_NOSLIP")) o.noslip_iterations = std::atoi(v);
-  if (std::getenv("WB_WELDED") != nullptr) o.welded_grippers = true;
-  if (std::getenv("WB_NO_VISION_NOISE") != nullptr) {
-    r.cell.vision_position_noise = 0.0;
-    r.cell.vision_rotation_noise = 0.0;
-  }
-  mujoco::MujocoCell cell(r.cell, o);
-  pipeline::StandardPlanner planner(r.planner);
-  EpisodeOptions options;
-  options.duration = r.duration;
-  options.stop_when_done = true;
-  const EpisodeResult ep = run_episode(cell, planner, r.balancer, options);
-  print_episode(ep);
 }
 
 }  // namespace
