@@ -13,15 +13,15 @@
 #include <string>
 #include <vector>
 
+#include <wrench_balancing/backend/simulated_cell.hpp>
 #include <wrench_balancing/core/angles.hpp>
 #include <wrench_balancing/io/dmg_svg.hpp>
 #include <wrench_balancing/motion/execution_plan.hpp>
 #include <wrench_balancing/motion/sliding_motion.hpp>
 #include <wrench_balancing/optimization/balancing_solver.hpp>
+#include <wrench_balancing/pipeline/standard_planner.hpp>
 #include <wrench_balancing/planning/dmg.hpp>
 #include <wrench_balancing/planning/in_hand_planner.hpp>
-#include <wrench_balancing/backend/simulated_cell.hpp>
-#include <wrench_balancing/pipeline/standard_planner.hpp>
 #include <wrench_balancing/scenario/scenario.hpp>
 #include <wrench_balancing/sim/run_configuration.hpp>
 
@@ -127,9 +127,8 @@ PlanStart plan_start(const scenario::Scenario& sc, const sim::RunConfiguration& 
   const motion::YumiModel yumi(config.cell.yumi);
   for (std::size_t i = 0; i < 2; ++i) {
     start.grasps[i] = {(*sc.grasps.initial)[i].p, (*sc.grasps.initial)[i].theta};
-    const motion::GraspIkResult ik =
-        backend::joints_at_grasp(yumi, static_cast<planning::Arm>(i), start.grasps[i],
-                                 config.cell.X_BT, sc.tray.thickness);
+    const motion::GraspIkResult ik = backend::joints_at_grasp(
+        yumi, static_cast<planning::Arm>(i), start.grasps[i], config.cell.X_BT, sc.tray.thickness);
     start.reachable[i] = ik.status == Status::kOk;
     start.q[i] = ik.q;
   }
@@ -239,8 +238,8 @@ pipeline::StandardPlannerConfig planner_config(const sim::RunConfiguration& conf
                                                const PlanArguments& args) {
   pipeline::StandardPlannerConfig p = config.planner;
   if (!args.ordering.empty()) {
-    p.in_hand.mode =
-        args.ordering == "paper" ? planning::OrderingMode::kPaper : planning::OrderingMode::kLoadAware;
+    p.in_hand.mode = args.ordering == "paper" ? planning::OrderingMode::kPaper
+                                              : planning::OrderingMode::kLoadAware;
   }
   p.in_hand.measure =
       args.measure == "cost" ? planning::PathMeasure::kCost : planning::PathMeasure::kNodeCount;
@@ -410,9 +409,10 @@ void run_plan(const PlanArguments& args) {
   Json out;
   out["status"] = std::string(to_string(in_hand.status));
   if (in_hand.status != Status::kOk) out["message"] = in_hand.message;
-  out["ordering"] = planner.config().in_hand.mode == planning::OrderingMode::kPaper ? "paper"
-                                                                                    : "load_aware";
-  out["measure"] = planner.config().in_hand.measure == planning::PathMeasure::kCost ? "cost" : "size";
+  out["ordering"] =
+      planner.config().in_hand.mode == planning::OrderingMode::kPaper ? "paper" : "load_aware";
+  out["measure"] =
+      planner.config().in_hand.measure == planning::PathMeasure::kCost ? "cost" : "size";
   const optimization::BalancingWeights w = planner.solved_weights();
   out["weights"] = {{"alpha", w.alpha},
                     {"beta", w.beta},

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include <wrench_balancing/sim/episode.hpp>
 #include <wrench_balancing/scenario/scenario.hpp>
+#include <wrench_balancing/sim/episode.hpp>
 
 #include "command_registry.hpp"
 #include "json_util.hpp"
@@ -54,7 +54,8 @@ scenario::Scenario make_run(const SeriesSpec& spec, std::uint32_t seed) {
   s.balancing.weights.d_min = 0.15;
   s.balancing.torque_tie_break = spec.tie_break;
   s.balancing.force_tie_break = spec.tie_break;
-  s.balancing.regions.preset = scenario::RegionPreset::kSides;  // the paper kept each grasp on its side of the tray
+  s.balancing.regions.preset =
+      scenario::RegionPreset::kSides;  // the paper kept each grasp on its side of the tray
   // The YuMi cannot reach the far (-y) long edge with the approach normal to it (docs/motion.md).
   s.balancing.regions.exclude_edges = {0};
   s.estimation.observation_noise = 0.1;  // the paper's filter noise

@@ -12,8 +12,8 @@
 #include <sstream>
 #include <string>
 
-#include <wrench_balancing/sim/episode.hpp>
 #include <wrench_balancing/scenario/scenario.hpp>
+#include <wrench_balancing/sim/episode.hpp>
 
 #include "command_registry.hpp"
 #include "json_util.hpp"
@@ -181,8 +181,8 @@ void run_simulate(const SimulateArguments& args) {
   }
   std::cout << "wrench_balancing simulate: " << (s.name.empty() ? "scenario" : s.name) << " ("
             << s.source << ") on the " << ep.backend << " backend, seed " << s.simulation.seed
-            << ", " << fmt(ep.simulated_time, 1)
-            << " s simulated in " << fmt(ep.wall_time_ms, 0) << " ms\n\n";
+            << ", " << fmt(ep.simulated_time, 1) << " s simulated in " << fmt(ep.wall_time_ms, 0)
+            << " ms\n\n";
   if (ep.requests.empty()) std::cout << "no balancing request finished.\n";
   int n = 0;
   for (const auto& r : ep.requests) {
@@ -210,13 +210,13 @@ void run_simulate(const SimulateArguments& args) {
     std::cout << "  planning " << fmt(rep.plan_time_ms, 2) << " ms, execution "
               << fmt(rep.execution_time, 2) << " s\n\n";
   }
-  std::cout << "outcome: " << sim::to_string(ep.outcome) << "; peak arm load " << fmt(ep.max_arm_force, 2)
-            << " N of " << fmt(limit, 2) << " N";
+  std::cout << "outcome: " << sim::to_string(ep.outcome) << "; peak arm load "
+            << fmt(ep.max_arm_force, 2) << " N of " << fmt(limit, 2) << " N";
   if (ep.dropped) std::cout << " -- the tray was dropped: " << ep.final_truth.failure;
   std::cout << "\n";
   if (ep.final_truth.collisions > 0) {
-    std::cout << "collisions: " << ep.final_truth.collisions << " (last: "
-              << ep.final_truth.last_collision << ")\n";
+    std::cout << "collisions: " << ep.final_truth.collisions
+              << " (last: " << ep.final_truth.last_collision << ")\n";
   }
   for (const auto& f : files) std::cout << "wrote " << f << "\n";
 }

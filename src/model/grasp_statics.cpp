@@ -73,8 +73,8 @@ GraspStatics solve_grasp_statics(const Vector3& p1, const Vector3& p2, const Vec
 Wrench equilibrium_residual(const Vector3& p1, const Wrench& w1, const Vector3& p2,
                             const Wrench& w2, const Vector3& p_com, const Vector3& f_com) noexcept {
   const Vector3 force = w1.force() + w2.force() - f_com;
-  const Vector3 moment = w1.torque() + w2.torque() + p1.cross(w1.force()) +
-                         p2.cross(w2.force()) - p_com.cross(f_com);
+  const Vector3 moment =
+      w1.torque() + w2.torque() + p1.cross(w1.force()) + p2.cross(w2.force()) - p_com.cross(f_com);
   return Wrench(force, moment);
 }
 

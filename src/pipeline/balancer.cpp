@@ -1,8 +1,8 @@
 #include <wrench_balancing/pipeline/balancer.hpp>
 
 #include <algorithm>
-#include <exception>
 #include <cmath>
+#include <exception>
 #include <string>
 
 #include <wrench_balancing/core/assert.hpp>
@@ -387,8 +387,7 @@ void Balancer::on_verifying(Time now) {
   if (now - state_entered_ >= options_.verify_time && f_e_mean_.n > 0) {
     report_.final_force_error = f_e_mean_.mean().norm();
     report_.final_torque_error = tau_e_mean_.mean().norm();
-    for (int i = 0; i < 2; ++i)
-      report_.final_arm_force[k(i)] = arm_force_mean_[k(i)].mean().x();
+    for (int i = 0; i < 2; ++i) report_.final_arm_force[k(i)] = arm_force_mean_[k(i)].mean().x();
     log_.record(now, EventKind::kVerified, "measured torque error after the move", -1,
                 report_.final_torque_error);
     // The weight |f1 + f2| does not depend on the grasps: if it differs from the one the
@@ -410,8 +409,8 @@ void Balancer::on_verifying(Time now) {
         weighted_error(report_.final_force_error, report_.final_torque_error, options_);
     const bool mismatch = measured > predicted + options_.verify_error_tolerance;
     if (mismatch && !load_changed_while_verifying_) {
-      log_.record(now, EventKind::kComChange, "the measured balance differs from the plan's",
-                  -1, measured - predicted);
+      log_.record(now, EventKind::kComChange, "the measured balance differs from the plan's", -1,
+                  measured - predicted);
       estimator_.restart();
       if (options_.auto_rebalance && corrective_requests_ < options_.max_corrective_requests) {
         ++corrective_requests_;

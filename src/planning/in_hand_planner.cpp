@@ -68,7 +68,7 @@ void predict_loads(const InHandProblem& problem, const LoadLimits& limits, InHan
       degenerate = true;
       return;
     }
-    const double f[2] = {r.quantities.f1.norm(), r.quantities.f2.norm()};      // eq. (2)
+    const double f[2] = {r.quantities.f1.norm(), r.quantities.f2.norm()};  // eq. (2)
     // eq. (6) puts the load's whole moment r_a x f_com on each arm. A real tray shares it
     // between the grasps (docs/conventions.md), so this is a bound on each arm's torque that
     // holds for every split in which both grasps resist the load: what a safe plan needs.

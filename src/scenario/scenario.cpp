@@ -502,10 +502,10 @@ void parse_planning(const Reader& r, const YAML::Node& n, const std::string& pat
     p.strict_obstacles = r.boolean(n["strict_obstacles"], Reader::join(path, "strict_obstacles"));
   }
   if (n["ordering"]) {
-    p.ordering = r.choice(n["ordering"], Reader::join(path, "ordering"), {"load_aware", "paper"}) ==
-                         "paper"
-                     ? planning::OrderingMode::kPaper
-                     : planning::OrderingMode::kLoadAware;
+    p.ordering =
+        r.choice(n["ordering"], Reader::join(path, "ordering"), {"load_aware", "paper"}) == "paper"
+            ? planning::OrderingMode::kPaper
+            : planning::OrderingMode::kLoadAware;
   }
 }
 
@@ -572,7 +572,8 @@ void parse_simulation(const Reader& r, const YAML::Node& n, const std::string& p
       if (k["translational"]) {
         g.translational = r.positive(k["translational"], Reader::join(p, "translational"));
       }
-      if (k["rotational"]) g.rotational = r.positive(k["rotational"], Reader::join(p, "rotational"));
+      if (k["rotational"])
+        g.rotational = r.positive(k["rotational"], Reader::join(p, "rotational"));
     }
   }
   if (n["events"]) {

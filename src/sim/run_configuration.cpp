@@ -142,9 +142,10 @@ void check_carriable(const scenario::Scenario& s, const model::ArmLoadLimits& li
   for (const scenario::SimulationEvent& e : s.simulation.events) {
     if (e.add) objects.push_back(*e.add);
     if (e.remove) {
-      objects.erase(std::remove_if(objects.begin(), objects.end(),
-                                   [&](const model::PlacedObject& o) { return o.name == *e.remove; }),
-                    objects.end());
+      objects.erase(
+          std::remove_if(objects.begin(), objects.end(),
+                         [&](const model::PlacedObject& o) { return o.name == *e.remove; }),
+          objects.end());
     }
     std::ostringstream when;
     when << "at t = " << e.t << " s";

@@ -32,8 +32,8 @@ const std::map<std::string, std::set<std::string>>& allowed_includes() {
     t["io"] = {"core", "model", "planning", "io"};
     t["robot"] = {"core", "robot"};
     t["urdf"] = {"core", "model", "planning", "motion", "robot", "urdf"};
-    t["pipeline"] = {"core",   "model", "estimation", "optimization",
-                     "planning", "motion", "robot", "pipeline"};
+    t["pipeline"] = {"core",     "model",  "estimation", "optimization",
+                     "planning", "motion", "robot",      "pipeline"};
     const std::set<std::string> backend_base{"core",   "model", "estimation", "planning",
                                              "motion", "robot", "backend"};
     t["backend"] = backend_base;
@@ -43,8 +43,9 @@ const std::map<std::string, std::set<std::string>>& allowed_includes() {
     t["mujoco"].insert("mujoco");
     t["yumi"] = {"core", "model", "estimation", "planning", "motion", "robot", "yumi"};
     t["scenario"] = {"core", "model", "optimization", "planning", "scenario"};
-    t["sim"] = {"core",   "model", "estimation", "optimization", "planning", "motion", "io",
-                "robot", "urdf", "pipeline", "backend", "mock", "mujoco", "scenario", "sim"};
+    t["sim"] = {"core",    "model", "estimation", "optimization", "planning",
+                "motion",  "io",    "robot",      "urdf",         "pipeline",
+                "backend", "mock",  "mujoco",     "scenario",     "sim"};
     return t;
   }();
   return table;
@@ -53,8 +54,8 @@ const std::map<std::string, std::set<std::string>>& allowed_includes() {
 // Third-party headers that must not appear in a public header (they would leak a dependency to
 // every consumer): each lives behind a pimpl or in a .cpp.
 const std::vector<std::string> kPrivateDependencies = {
-    "nlopt", "yaml-cpp/", "mujoco/", "google/protobuf", "curl/", "urdf", "kdl/", "httplib",
-    "nlohmann/", "CLI/"};
+    "nlopt", "yaml-cpp/", "mujoco/", "google/protobuf", "curl/",
+    "urdf",  "kdl/",      "httplib", "nlohmann/",       "CLI/"};
 
 struct Include {
   std::string file;  // relative to the repository
@@ -132,7 +133,8 @@ TEST(Layering, EveryLibraryFileBelongsToAKnownLayer) {
     const std::string layer = layer_of(f);
     const std::string rel = fs::relative(f, kRoot).string();
     if (layer.empty() || layer == "cli") continue;  // the umbrella header and the tool
-    if (allowed_includes().count(layer) == 0) unknown << "  " << rel << " (layer '" << layer << "')\n";
+    if (allowed_includes().count(layer) == 0)
+      unknown << "  " << rel << " (layer '" << layer << "')\n";
   }
   EXPECT_TRUE(unknown.str().empty())
       << "files in folders the layer table does not know (add the layer to the table here and "
@@ -152,12 +154,13 @@ TEST(Layering, NoFileIncludesAHeaderOfAHigherOrSiblingLayer) {
       if (to.empty()) continue;
       ++checked;
       if (rule->second.count(to) == 0) {
-        violations << "  " << inc.file << ":" << inc.line << ": layer '" << layer
-                   << "' includes <" << inc.target << "> of layer '" << to << "'\n";
+        violations << "  " << inc.file << ":" << inc.line << ": layer '" << layer << "' includes <"
+                   << inc.target << "> of layer '" << to << "'\n";
       }
     }
   }
-  EXPECT_GT(checked, 100) << "the scan found too few includes: is WRENCH_BALANCING_SOURCE_DIR right?";
+  EXPECT_GT(checked, 100)
+      << "the scan found too few includes: is WRENCH_BALANCING_SOURCE_DIR right?";
   EXPECT_TRUE(violations.str().empty()) << "layer violations:\n" << violations.str();
 }
 

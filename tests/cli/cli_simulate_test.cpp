@@ -64,9 +64,10 @@ TEST(CliSimulate, TheDefaultDemoBalancesAndNoticesTheApple) {
 TEST(CliSimulate, ALoadTheArmsCannotCarryIsRefusedBeforeAnythingMoves) {
   // 1.2 kg on the tray: 13.6 N with the tray, more than 2 x (0.5 - 0.23) kg x g = 5.3 N.
   const std::string path = ::testing::TempDir() + "too_heavy.yaml";
-  std::ofstream(path) << "tray: {}\n"
-                         "objects:\n"
-                         "  - {name: anvil, mass: 1.2, box: {centre: [0, 0], size: [0.05, 0.05]}}\n";
+  std::ofstream(path)
+      << "tray: {}\n"
+         "objects:\n"
+         "  - {name: anvil, mass: 1.2, box: {centre: [0, 0], size: [0.05, 0.05]}}\n";
   const auto run = run_cli({"simulate", "--scenario", path, "--json"});
   EXPECT_EQ(run.exit_code, 2) << run.err;
   EXPECT_NE(run.err.find("the load at the start weighs 13.5"), std::string::npos) << run.err;

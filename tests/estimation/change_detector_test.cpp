@@ -25,7 +25,8 @@ constexpr double kRate = 100.0;  // samples per second
 
 // Noise-free grasp wrenches for a load: the tray's equilibrium with equal grasp stiffness.
 ComMeasurement clean_measurement(const model::TrayLoad& load) {
-  const model::GraspStatics s = model::solve_grasp_statics(kEdgeP1, kEdgeP2, load.p_com, load.f_com);
+  const model::GraspStatics s =
+      model::solve_grasp_statics(kEdgeP1, kEdgeP2, load.p_com, load.f_com);
   EXPECT_EQ(s.status, Status::kOk);
   const auto& w = s.grasp_wrench;
   return ComMeasurement{w[0].force(), w[0].torque(), w[1].force(), w[1].torque(), kEdgeP1, kEdgeP2};

@@ -171,10 +171,8 @@ TEST(FtPreprocessing, TwoArmsFromRawReadingsFeedTheFilter) {
                                     X_BT * p1 + Vector3(0, 0.05, 0.12));
   const RigidTransform X_BS2 = pose(Eigen::AngleAxisd(-2.0, Vector3::UnitX()).toRotationMatrix(),
                                     X_BT * p2 + Vector3(0, -0.05, 0.12));
-  RawWrenchSample s1{synthesize_raw_reading(w_1, p1, X_BS1, X_BT, tool), X_BS1,
-                     X_BT, p1};
-  RawWrenchSample s2{synthesize_raw_reading(w_2, p2, X_BS2, X_BT, tool), X_BS2,
-                     X_BT, p2};
+  RawWrenchSample s1{synthesize_raw_reading(w_1, p1, X_BS1, X_BT, tool), X_BS1, X_BT, p1};
+  RawWrenchSample s2{synthesize_raw_reading(w_2, p2, X_BS2, X_BT, tool), X_BS2, X_BT, p2};
   const PreprocessedWrench w1 = preprocess_wrench(s1, tool);
   const PreprocessedWrench w2 = preprocess_wrench(s2, tool);
   ComMeasurement m{

@@ -66,10 +66,10 @@ TEST(GraspStatics, SatisfiesEquilibriumForRandomLoadsAndStiffnesses) {
     for (std::size_t j = 0; j < 2; ++j) {
       const Vector3 p = j == 0 ? p1 : p2;
       EXPECT_LT((s.grasp_wrench[j].torque() - k[j].rotational * s.rotation).norm(), 1e-9);
-      EXPECT_LT((s.grasp_wrench[j].force() -
-                 k[j].translational * (s.displacement + s.rotation.cross(p)))
-                    .norm(),
-                1e-9);
+      EXPECT_LT(
+          (s.grasp_wrench[j].force() - k[j].translational * (s.displacement + s.rotation.cross(p)))
+              .norm(),
+          1e-9);
     }
   }
 }

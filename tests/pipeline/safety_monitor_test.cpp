@@ -51,7 +51,8 @@ TEST(SafetyMonitor, EveryBadLimitIsRefusedByName) {
     void (*set)(SafetyLimits&, double);
   };
   const Case cases[] = {
-      {"SafetyLimits.arms[0]: max_force", [](SafetyLimits& l, double v) { l.arms[0].max_force = v; }},
+      {"SafetyLimits.arms[0]: max_force",
+       [](SafetyLimits& l, double v) { l.arms[0].max_force = v; }},
       {"SafetyLimits.arms[1]: max_torque",
        [](SafetyLimits& l, double v) { l.arms[1].max_torque = v; }},
       {"max_wrench_age", [](SafetyLimits& l, double v) { l.max_wrench_age = v; }},

@@ -153,10 +153,13 @@ TEST(Scenario, WrongTypesAndValuesNameThePathAndLine) {
       {"tray: {}\nload: {com: [0, .nan, 0]}\n", "load.com[1]", 2, "finite"},
       {"tray: {}\nversion: 2\n", "version", 2, "format version 1"},
       // Strict files: a key given twice, an object beside the tray.
-      {"tray:\n  mass: 0.2\n  mass: 0.3\n", "tray.mass", 3, "duplicate key (first given at line 2)"},
-      {"tray: {}\nobjects:\n  - {name: a, mass: 0.1, box: {centre: [0.5, 0.5], size: [0.05, 0.05]}}\n",
+      {"tray:\n  mass: 0.2\n  mass: 0.3\n", "tray.mass", 3,
+       "duplicate key (first given at line 2)"},
+      {"tray: {}\nobjects:\n  - {name: a, mass: 0.1, box: {centre: [0.5, 0.5], size: [0.05, "
+       "0.05]}}\n",
        "objects[0]", 3, "does not lie on the tray"},
-      {"tray: {}\nobjects:\n  - {name: a, mass: 0.1, box: {centre: [0.14, 0], size: [0.05, 0.05]}}\n",
+      {"tray: {}\nobjects:\n  - {name: a, mass: 0.1, box: {centre: [0.14, 0], size: [0.05, "
+       "0.05]}}\n",
        "objects[0]", 3, "corner (0.165"},
       {"tray: {}\nsimulation:\n  events:\n    - {t: 1, add: {name: b, mass: 0.1, box: {centre: [0, "
        "0.3], size: [0.05, 0.05]}}}\n",

@@ -152,9 +152,9 @@ struct CellTruth {
   /// Finger or gripper contacts with an object or with the other gripper (counted once per
   /// contact episode).
   int collisions = 0;
-  std::string last_collision;  ///< what touched what, for people
-  bool dropped = false;        ///< the episode failed
-  std::string failure;         ///< why, when dropped
+  std::string last_collision;                ///< what touched what, for people
+  bool dropped = false;                      ///< the episode failed
+  std::string failure;                       ///< why, when dropped
   std::vector<model::PlacedObject> objects;  ///< on the tray now
 };
 

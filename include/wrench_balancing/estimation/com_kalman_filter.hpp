@@ -323,8 +323,7 @@ class ComKalmanFilter {
       return result;
     }
     predict(dt);
-    result.observation =
-        make_observation(m, options_.min_normal_force, options_.measurement_model);
+    result.observation = make_observation(m, options_.min_normal_force, options_.measurement_model);
     result.mass = result.observation.mass;
     if (result.observation.status != ComUpdateStatus::kAccepted) {
       result.status = result.observation.status;

@@ -44,7 +44,7 @@ struct GraspStatics {
   /// kOk; kInvalidInput (NaN/Inf input or a stiffness that is not positive); kDegenerate (the
   /// stiffness matrix is singular, e.g. both grasps at one point with k_r = 0).
   Status status = Status::kInvalidInput;
-  std::array<Wrench, 2> grasp_wrench{};   ///< (f_i, tau_i) the tray exerts on gripper i at p_i
+  std::array<Wrench, 2> grasp_wrench{};    ///< (f_i, tau_i) the tray exerts on gripper i at p_i
   Vector3 displacement = Vector3::Zero();  ///< d: the tray's small translation [m]
   Vector3 rotation = Vector3::Zero();      ///< phi: the tray's small rotation [rad]
 };

@@ -28,8 +28,7 @@ struct ArmLoadLimits {
       throw_invalid_argument(where, "max_force", max_force, "must be positive and finite [N]");
     }
     if (!(max_torque > 0.0) || !std::isfinite(max_torque)) {
-      throw_invalid_argument(where, "max_torque", max_torque,
-                             "must be positive and finite [N m]");
+      throw_invalid_argument(where, "max_torque", max_torque, "must be positive and finite [N m]");
     }
   }
 };

@@ -143,7 +143,7 @@ struct BalancerTelemetry {
   BalancerState state = BalancerState::kIdle;
   bool data_valid = false;
   std::array<Wrench, 2> load{};
-  Vector3 f_e = Vector3::Zero();                      ///< measured f2 - f1 (eq. 7) [N]
+  Vector3 f_e = Vector3::Zero();  ///< measured f2 - f1 (eq. 7) [N]
   /// Measured r_a x f_com (eq. 7), read with the filter's measurement model [N m].
   Vector3 tau_e = Vector3::Zero();
   std::array<planning::ContactWaypoint, 2> grasps{};  ///< from FK and vision
