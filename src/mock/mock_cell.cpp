@@ -2,9 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
+#include <iterator>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <wrench_balancing/backend/cell_components.hpp>
 #include <wrench_balancing/core/angles.hpp>
@@ -108,52 +109,15 @@ struct MockCell::Impl {
     int i_;
   };
 
-  class Sensor final : public SimComponent<robot::WrenchSensor> {
-   public:
-    Sensor(Impl& sim, int i, std::string name) : SimComponent(std::move(name)), sim_(sim), i_(i) {}
-    ReturnType read(robot::WrenchSample& s) noexcept override {
-      if (!active()) return ReturnType::kError;
-      s = sim_.sensors[idx(i_)].latest;
-      return ReturnType::kOk;
-    }
-
-   private:
-    Impl& sim_;
-    int i_;
-  };
-
-  class TrayPose final : public SimComponent<robot::TrayPoseSource> {
-   public:
-    explicit TrayPose(Impl& sim) : SimComponent("camera"), sim_(sim) {}
-    ReturnType read(robot::TrayPoseSample& s) noexcept override {
-      if (!active()) return ReturnType::kError;
-      s = sim_.vision.latest;
-      return ReturnType::kOk;
-    }
-
-   private:
-    Impl& sim_;
-  };
-
-  class Clock final : public robot::Clock {
-   public:
-    explicit Clock(MockCell& cell) : cell_(cell) {}
-    Time now() const noexcept override { return cell_.now(); }
-    void sleep_until(Time t) override { cell_.advance_to(t); }
-
-   private:
-    MockCell& cell_;
-  };
-
   explicit Impl(const SimCellConfig& c)
       : config(c),
         yumi(c.yumi),
         rng(c.seed),
         arm_components{Arm(*this, 0, "right arm"), Arm(*this, 1, "left arm")},
         gripper_components{Gripper(*this, 0, "right gripper"), Gripper(*this, 1, "left gripper")},
-        sensor_components{Sensor(*this, 0, "right F/T sensor"),
-                          Sensor(*this, 1, "left F/T sensor")},
-        tray_pose_component(*this) {}
+        sensor_components{backend::SimWrenchSensor(sensors[0], "right F/T sensor"),
+                          backend::SimWrenchSensor(sensors[1], "left F/T sensor")},
+        tray_pose_component(vision) {}
 
   SimCellConfig config;
   motion::YumiModel yumi;
@@ -166,12 +130,19 @@ struct MockCell::Impl {
   std::size_t next_event = 0;
   std::size_t rejected_references = 0;
   CellTruth truth;
-  std::map<std::string, bool> touching;  ///< per collision pair: touching on the last step
+  /// A pair that may collide (gripper 0/1 and an object by name; gripper -1: the two grippers)
+  /// and whether it touched on the last step.
+  struct ContactPair {
+    int gripper = 0;
+    std::string object;
+    bool touching = false;
+  };
+  std::vector<ContactPair> contact_pairs;
   std::array<Arm, 2> arm_components;
   std::array<Gripper, 2> gripper_components;
-  std::array<Sensor, 2> sensor_components;
-  TrayPose tray_pose_component;
-  std::unique_ptr<Clock> clock;
+  std::array<backend::SimWrenchSensor, 2> sensor_components;
+  backend::SimTrayCamera tray_pose_component;
+  std::unique_ptr<backend::SimClock> clock;
   RigidTransform X_TB = RigidTransform::Identity();    // inverse of the true tray pose
   RigidTransform X_L7_S = RigidTransform::Identity();  // link 7 -> sensor frame
   RigidTransform X_L7_G = RigidTransform::Identity();  // link 7 -> TCP
@@ -291,28 +262,34 @@ struct MockCell::Impl {
     for (int i = 0; i < 2; ++i) {
       const auto& c = truth.contacts[idx(i)];
       const Vector2 u(std::cos(c.theta), std::sin(c.theta));
-      body[idx(i)] = planning::gripper_footprint(config.gripper,
-                                                 c.p_T + config.gripper.tip_beyond_tcp * u, c.theta);
+      body[idx(i)] = planning::gripper_footprint(
+          config.gripper, c.p_T + config.gripper.tip_beyond_tcp * u, c.theta);
     }
     auto touches = [](const std::array<model::Polygon2, 2>& a, const model::Polygon2& b) {
       return a[0].intersects(b) || a[1].intersects(b);
     };
-    auto record = [&](const std::string& what, bool now_touching) {
-      bool& was = touching[what];
-      if (now_touching && !was) {
-        ++truth.collisions;
-        truth.last_collision = what + " at t = " + std::to_string(t) + " s";
+    // Counts a collision when a pair starts touching; the message is built only then.
+    auto record = [&](int gripper, const std::string& object, bool now_touching) {
+      auto it = std::find_if(contact_pairs.begin(), contact_pairs.end(), [&](const ContactPair& c) {
+        return c.gripper == gripper && c.object == object;
+      });
+      if (it == contact_pairs.end()) {
+        contact_pairs.push_back({gripper, object, false});
+        it = std::prev(contact_pairs.end());
       }
-      was = now_touching;
+      if (now_touching && !it->touching) {
+        ++truth.collisions;
+        truth.last_collision = (gripper < 0 ? std::string("the grippers touched each other")
+                                            : "gripper " + std::to_string(gripper + 1) +
+                                                  " touched object '" + object + "'") +
+                               " at t = " + std::to_string(t) + " s";
+      }
+      it->touching = now_touching;
     };
     for (int i = 0; i < 2; ++i) {
-      for (const auto& o : truth.objects) {
-        record("gripper " + std::to_string(i + 1) + " touched object '" + o.name + "'",
-               touches(body[idx(i)], o.footprint));
-      }
+      for (const auto& o : truth.objects) record(i, o.name, touches(body[idx(i)], o.footprint));
     }
-    record("the grippers touched each other",
-           touches(body[0], body[1][0]) || touches(body[0], body[1][1]));
+    record(-1, "", touches(body[0], body[1][0]) || touches(body[0], body[1][1]));
   }
 
   void update_loads() {
@@ -396,7 +373,7 @@ MockCell::MockCell(const SimCellConfig& config) : impl_(std::make_unique<Impl>(c
                            "must be positive");
   }
   Impl& s = *impl_;
-  s.clock = std::make_unique<Impl::Clock>(*this);
+  s.clock = std::make_unique<backend::SimClock>(*this);
   s.truth.objects = config.objects;
   std::sort(s.config.events.begin(), s.config.events.end(),
             [](const ObjectEvent& a, const ObjectEvent& b) { return a.t < b.t; });

@@ -204,43 +204,6 @@ struct MujocoCell::Impl {
     int i_;
   };
 
-  class Sensor final : public SimComponent<robot::WrenchSensor> {
-   public:
-    Sensor(Impl& sim, int i, std::string name) : SimComponent(std::move(name)), sim_(sim), i_(i) {}
-    ReturnType read(robot::WrenchSample& s) noexcept override {
-      if (!active()) return ReturnType::kError;
-      s = sim_.sensors[idx(i_)].latest;
-      return ReturnType::kOk;
-    }
-
-   private:
-    Impl& sim_;
-    int i_;
-  };
-
-  class TrayPose final : public SimComponent<robot::TrayPoseSource> {
-   public:
-    explicit TrayPose(Impl& sim) : SimComponent("camera"), sim_(sim) {}
-    ReturnType read(robot::TrayPoseSample& s) noexcept override {
-      if (!active()) return ReturnType::kError;
-      s = sim_.vision.latest;
-      return ReturnType::kOk;
-    }
-
-   private:
-    Impl& sim_;
-  };
-
-  class Clock final : public robot::Clock {
-   public:
-    explicit Clock(MujocoCell& cell) : cell_(cell) {}
-    Time now() const noexcept override { return cell_.now(); }
-    void sleep_until(Time t) override { cell_.advance_to(t); }
-
-   private:
-    MujocoCell& cell_;
-  };
-
   Impl(const SimCellConfig& c, const MujocoOptions& o)
       : config(c),
         options(o),
@@ -248,9 +211,9 @@ struct MujocoCell::Impl {
         rng(c.seed),
         arm_components{Arm(*this, 0, "right arm"), Arm(*this, 1, "left arm")},
         gripper_components{Gripper(*this, 0, "right gripper"), Gripper(*this, 1, "left gripper")},
-        sensor_components{Sensor(*this, 0, "right F/T sensor"),
-                          Sensor(*this, 1, "left F/T sensor")},
-        tray_pose_component(*this) {}
+        sensor_components{backend::SimWrenchSensor(sensors[0], "right F/T sensor"),
+                          backend::SimWrenchSensor(sensors[1], "left F/T sensor")},
+        tray_pose_component(vision) {}
 
   SimCellConfig config;
   MujocoOptions options;
@@ -276,9 +239,9 @@ struct MujocoCell::Impl {
   CellTruth truth;
   std::array<Arm, 2> arm_components;
   std::array<Gripper, 2> gripper_components;
-  std::array<Sensor, 2> sensor_components;
-  TrayPose tray_pose_component;
-  std::unique_ptr<Clock> clock;
+  std::array<backend::SimWrenchSensor, 2> sensor_components;
+  backend::SimTrayCamera tray_pose_component;
+  std::unique_ptr<backend::SimClock> clock;
   RigidTransform X_L7_S = RigidTransform::Identity();
   RigidTransform X_SG = RigidTransform::Identity();
   RigidTransform X_BT = RigidTransform::Identity();  // simulated tray pose now
@@ -676,7 +639,7 @@ MujocoCell::MujocoCell(const SimCellConfig& config, const MujocoOptions& options
   }
   Impl& s = *impl_;
   s.substeps = std::max(1, static_cast<int>(std::lround(config.physics_dt / options.timestep)));
-  s.clock = std::make_unique<Impl::Clock>(*this);
+  s.clock = std::make_unique<backend::SimClock>(*this);
   std::stable_sort(s.config.events.begin(), s.config.events.end(),
                    [](const ObjectEvent& a, const ObjectEvent& b) { return a.t < b.t; });
 

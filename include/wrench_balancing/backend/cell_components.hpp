@@ -6,8 +6,10 @@
 /// status faults, sample rate and stamps) and the camera's (noise, rate, dropout, offset).
 ///
 /// What each backend supplies is the noiseless reading: the mock synthesises it from the wrench
-/// model (estimation::synthesize_raw_reading), the MuJoCo cell measures it with a simulated
-/// force/torque sensor and adds only the bias.
+/// each grasp carries in the tray's equilibrium (model/grasp_statics.hpp, through
+/// estimation::synthesize_raw_reading), the MuJoCo cell measures it with a simulated
+/// force/torque sensor and adds only the bias. The components that hand the streams to the
+/// Balancer (sensor, camera, clock) are the same for both cells too.
 
 #include <cmath>
 #include <cstdint>
@@ -108,6 +110,47 @@ void sample_sensor(SensorChannel& s, int arm, robot::Time t, const SimCellConfig
 struct VisionChannel {
   robot::TrayPoseSample latest;
   double next_sample = 0.0;
+};
+
+/// A wrist sensor that reports the latest sample of its channel.
+class SimWrenchSensor final : public SimComponent<robot::WrenchSensor> {
+ public:
+  SimWrenchSensor(const SensorChannel& channel, std::string name)
+      : SimComponent(std::move(name)), channel_(&channel) {}
+  robot::ReturnType read(robot::WrenchSample& s) noexcept override {
+    if (!active()) return robot::ReturnType::kError;
+    s = channel_->latest;
+    return robot::ReturnType::kOk;
+  }
+
+ private:
+  const SensorChannel* channel_;
+};
+
+/// The camera: reports the latest tray pose of its channel.
+class SimTrayCamera final : public SimComponent<robot::TrayPoseSource> {
+ public:
+  explicit SimTrayCamera(const VisionChannel& channel)
+      : SimComponent("camera"), channel_(&channel) {}
+  robot::ReturnType read(robot::TrayPoseSample& s) noexcept override {
+    if (!active()) return robot::ReturnType::kError;
+    s = channel_->latest;
+    return robot::ReturnType::kOk;
+  }
+
+ private:
+  const VisionChannel* channel_;
+};
+
+/// Simulated time: sleeping advances the cell's physics to the wake-up time.
+class SimClock final : public robot::Clock {
+ public:
+  explicit SimClock(SimulatedCell& cell) : cell_(cell) {}
+  robot::Time now() const noexcept override { return cell_.now(); }
+  void sleep_until(robot::Time t) override { cell_.advance_to(t); }
+
+ private:
+  SimulatedCell& cell_;
 };
 
 /// Samples the camera at time t when a frame is due: the true tray pose X_BT with the configured
