@@ -1,7 +1,6 @@
 #include <wrench_balancing/motion/ik.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -21,9 +20,6 @@ void IkOptions::validate() const {
   positive("tolerance", tolerance);
   positive("initial_damping", initial_damping);
   positive("max_step", max_step);
-  if (!(time_budget >= 0.0) || !std::isfinite(time_budget)) {
-    throw_invalid_argument("IkOptions", "time_budget", time_budget, "must be >= 0 and finite");
-  }
   if (max_attempts < 1)
     throw_invalid_argument("IkOptions", "max_attempts", max_attempts, "must be >= 1");
   if (max_iterations < 1) {
@@ -50,12 +46,6 @@ IkResult IkSolver::solve(const RigidTransform& X_B_target, const JointVector& q_
     result.status = Status::kInvalidInput;
     return result;
   }
-  using Clock = std::chrono::steady_clock;
-  const auto start = Clock::now();
-  const bool timed = options_.time_budget > 0.0;
-  const auto deadline =
-      start + std::chrono::duration_cast<Clock::duration>(
-                  std::chrono::duration<double>(timed ? options_.time_budget : 0.0));
   // Seeded lazily: constructing a std::mt19937 costs about as much as a warm solve.
   std::optional<std::mt19937> rng;
   double best = std::numeric_limits<double>::infinity();
@@ -79,10 +69,6 @@ IkResult IkSolver::solve(const RigidTransform& X_B_target, const JointVector& q_
     }
     if (ok) {
       result.status = Status::kOk;
-      return result;
-    }
-    if (timed && Clock::now() > deadline) {
-      result.status = Status::kTimeout;
       return result;
     }
   }

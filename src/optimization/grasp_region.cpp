@@ -171,21 +171,20 @@ std::vector<model::Polygon2> edge_band_pieces(const model::Polygon2& outline, do
   return pieces;
 }
 
-std::vector<model::Polygon2> clip_pieces_x(const std::vector<model::Polygon2>& pieces,
-                                           double x_split, bool lower) {
+std::vector<model::Polygon2> clip_pieces(const std::vector<model::Polygon2>& pieces,
+                                         const Vector2& normal, double offset) {
   std::vector<model::Polygon2> out;
   for (std::size_t k = 0; k < pieces.size(); ++k) {
     const auto& v = pieces[k].vertices();
-    auto inside = [&](const Vector2& p) { return lower ? p.x() <= x_split : p.x() >= x_split; };
+    auto side = [&](const Vector2& p) { return normal.dot(p) - offset; };
     std::vector<Vector2> clipped;  // Sutherland-Hodgman against one line
     for (std::size_t i = 0; i < v.size(); ++i) {
       const Vector2& a = v[i];
       const Vector2& b = v[(i + 1) % v.size()];
-      if (inside(a)) clipped.push_back(a);
-      if (inside(a) != inside(b)) {
-        const double t = (x_split - a.x()) / (b.x() - a.x());
-        clipped.push_back(a + t * (b - a));
-      }
+      const double sa = side(a);
+      const double sb = side(b);
+      if (sa <= 0.0) clipped.push_back(a);
+      if ((sa <= 0.0) != (sb <= 0.0)) clipped.push_back(a + (sa / (sa - sb)) * (b - a));
     }
     // Drop repeated vertices left where the line passes through a vertex.
     std::vector<Vector2> unique;
@@ -196,6 +195,52 @@ std::vector<model::Polygon2> clip_pieces_x(const std::vector<model::Polygon2>& p
     if (unique.size() < 3) continue;
     model::Polygon2 polygon(unique, "clipped piece " + std::to_string(k), 0.0);
     if (polygon.area() >= GraspRegion::kMinPieceArea) out.push_back(std::move(polygon));
+  }
+  return out;
+}
+
+std::vector<model::Polygon2> clip_pieces_x(const std::vector<model::Polygon2>& pieces,
+                                           double x_split, bool lower) {
+  return lower ? clip_pieces(pieces, Vector2(1.0, 0.0), x_split)
+               : clip_pieces(pieces, Vector2(-1.0, 0.0), -x_split);
+}
+
+std::vector<model::Polygon2> cut_to_points(const GraspRegion& region,
+                                           const std::vector<Vector2>& points, double spacing) {
+  if (!(spacing > 0.0) || !std::isfinite(spacing)) {
+    throw_invalid_argument("cut_to_points", "spacing", spacing, "must be positive and finite");
+  }
+  std::vector<model::Polygon2> out;
+  const double near = 0.75 * spacing;  // a grid point within half a diagonal cell of the piece
+  for (const ConvexPiece& piece : region.pieces()) {
+    // The piece's long direction: its longest edge (for an edge band, the tray's edge).
+    const auto& v = piece.polygon.vertices();
+    Vector2 d = Vector2::UnitX();
+    double longest = 0.0;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const Vector2 e = v[(i + 1) % v.size()] - v[i];
+      if (e.norm() > longest) {
+        longest = e.norm();
+        d = e / e.norm();
+      }
+    }
+    std::vector<double> s;
+    for (const Vector2& p : points) {
+      if (p.allFinite() && piece.violation(p) <= near) s.push_back(d.dot(p));
+    }
+    std::sort(s.begin(), s.end());
+    // Runs of positions with no gap wider than 1.5 grid cells; each run keeps its slice.
+    std::size_t first = 0;
+    for (std::size_t i = 1; i <= s.size(); ++i) {
+      if (i < s.size() && s[i] - s[i - 1] <= 1.5 * spacing) continue;
+      if (i > first) {
+        std::vector<model::Polygon2> slice{piece.polygon};
+        slice = clip_pieces(slice, d, s[i - 1] + 0.5 * spacing);
+        slice = clip_pieces(slice, -d, -(s[first] - 0.5 * spacing));
+        out.insert(out.end(), slice.begin(), slice.end());
+      }
+      first = i;
+    }
   }
   return out;
 }

@@ -59,7 +59,8 @@ PredictedBalance predict_balance(const Vector2& p1, const Vector2& p2, const Vec
 StandardPlanner::StandardPlanner(const StandardPlannerConfig& config)
     : config_(config),
       dmg_(planning::Dmg::build(config.tray, config.gripper, config.dmg)),
-      yumi_(config.yumi) {
+      yumi_(config.yumi),
+      reach_cache_(yumi_, dmg_, config.tray.thickness, config.reach) {
   if (!config_.regions_set) {
     config_.regions = optimization::side_regions(config_.tray, config_.gripper, 0.005, 0.0,
                                                  config_.unreachable_edges);
@@ -69,6 +70,63 @@ StandardPlanner::StandardPlanner(const StandardPlannerConfig& config)
   config_.multistart.validate();
   config_.solver.validate();
   objects_.add_objects(config_.known_objects);
+  reach_regions_ = config_.regions;
+}
+
+bool StandardPlanner::update_reach(const PlanRequest& request, BalancePlan& plan,
+                                   std::string& message) {
+  reach_ = {nullptr, nullptr};
+  if (!config_.use_reach || !request.plan_motion) {
+    reach_regions_ = config_.regions;
+    regions_floods_ = {-1, -1};
+    return true;
+  }
+  const auto t0 = Clock::now();
+  const double search = config_.in_hand.grasp_search_distance > 0.0
+                            ? config_.in_hand.grasp_search_distance
+                            : 1.5 * dmg_.options().resolution;
+  for (int i = 0; i < 2; ++i) {
+    const planning::Grasp grasp{request.grasps[k(i)].p_T, request.grasps[k(i)].theta};
+    const planning::NodeGrasp start = planning::locate_grasp(dmg_, grasp, search);
+    // A start off the DMG is Algorithm 1's to report; joints that do not hold the grasp (no IK
+    // solution near them) leave this arm's reach to the motion step, as without reach.
+    if (start.status != Status::kOk) continue;
+    const motion::ArmReach& r = reach_cache_.reach(static_cast<planning::Arm>(i), request.X_BT,
+                                                   grasp, start.node, request.q[k(i)]);
+    if (!r.ok()) continue;
+    reach_[k(i)] = &r;
+    plan.reachable_nodes[k(i)] = r.reachable;
+  }
+  // Problem 1's regions cut to the reachable nodes (recut only when a flood was recomputed).
+  const std::array<int, 2> floods = reach_cache_.floods();
+  for (int i = 0; i < 2; ++i) {
+    const int source = reach_[k(i)] != nullptr ? floods[k(i)] : -1;
+    if (source == regions_floods_[k(i)]) continue;
+    const optimization::GraspRegion& full =
+        i == 0 ? config_.regions.region1 : config_.regions.region2;
+    optimization::GraspRegion& cut = i == 0 ? reach_regions_.region1 : reach_regions_.region2;
+    regions_floods_[k(i)] = -2;  // invalid until the cut below succeeds
+    if (source < 0) {
+      cut = full;
+    } else {
+      std::vector<Vector2> points;
+      for (std::uint32_t n = 0; n < dmg_.num_nodes(); ++n) {
+        if (!reach_[k(i)]->forbidden.forbidden(n)) points.push_back(dmg_.node(n).p);
+      }
+      const auto pieces = optimization::cut_to_points(full, points, dmg_.options().resolution);
+      if (pieces.empty()) {
+        message = "reach: arm " + std::to_string(i + 1) +
+                  " can reach no point of its grasp region at this tray pose (" +
+                  std::to_string(reach_[k(i)]->reachable) + " DMG nodes reachable)";
+        plan.reach_ms = ms_since(t0);
+        return false;
+      }
+      cut = optimization::GraspRegion(pieces, "reachable region " + std::to_string(i + 1));
+    }
+    regions_floods_[k(i)] = source;
+  }
+  plan.reach_ms = ms_since(t0);
+  return true;
 }
 
 std::unique_ptr<BalancePlan> StandardPlanner::plan(const PlanRequest& request) {
@@ -87,6 +145,12 @@ std::unique_ptr<BalancePlan> StandardPlanner::plan(const PlanRequest& request) {
   plan->before =
       predict_balance(request.grasps[0].p_T, request.grasps[1].p_T, request.p_com, request.f_com);
 
+  // 0. Each arm's reach at this tray pose (cached while the pose and the IK branch hold).
+  {
+    std::string message;
+    if (!update_reach(request, *plan, message)) return fail(Status::kNoSolution, message);
+  }
+
   // 1. Problem 1 (eq. 10), started from the current grasps among the other starts; or the
   // caller's targets.
   auto t0 = Clock::now();
@@ -99,8 +163,8 @@ std::unique_ptr<BalancePlan> StandardPlanner::plan(const PlanRequest& request) {
     problem.p_com = request.p_com;
     problem.f_com = request.f_com;
     problem.weights = solved_weights();
-    problem.region1 = config_.regions.region1;
-    problem.region2 = config_.regions.region2;
+    problem.region1 = reach_regions_.region1;
+    problem.region2 = reach_regions_.region2;
     optimization::MultiStartOptions multistart = config_.multistart;
     multistart.initial = optimization::GraspPair{request.grasps[0].p_T, request.grasps[1].p_T};
     try {
@@ -123,6 +187,10 @@ std::unique_ptr<BalancePlan> StandardPlanner::plan(const PlanRequest& request) {
   }
   in_hand.targets = targets;
   in_hand.objects = &objects_;
+  for (int i = 0; i < 2; ++i) {
+    in_hand.forbidden[k(i)] = reach_[k(i)] != nullptr ? &reach_[k(i)]->forbidden : nullptr;
+    in_hand.reach_angles[k(i)] = reach_[k(i)] != nullptr ? &reach_[k(i)]->theta : nullptr;
+  }
   in_hand.p_com = request.p_com;
   in_hand.f_com = request.f_com;
   last_in_hand_ = planning::find_in_hand_paths(dmg_, in_hand, config_.in_hand, workspace_);

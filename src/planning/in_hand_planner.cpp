@@ -120,6 +120,14 @@ bool check_problem(const Dmg& dmg, const InHandProblem& problem, const PlannerOp
   }
   for (std::size_t i = 0; i < 2; ++i) {
     const NodeMask* mask = problem.forbidden[i];
+    const std::vector<double>* angles = problem.reach_angles[i];
+    if (angles != nullptr && angles->size() != dmg.num_nodes()) {
+      plan.status = Status::kInvalidInput;
+      plan.message = "reach_angles[" + std::to_string(i) + "] covers " +
+                     std::to_string(angles->size()) + " nodes, the DMG has " +
+                     std::to_string(dmg.num_nodes());
+      return false;
+    }
     if (mask != nullptr && mask->size() != dmg.num_nodes()) {
       std::ostringstream m;
       m << "forbidden[" << i << "] covers " << mask->size() << " nodes, the DMG has "
@@ -132,11 +140,17 @@ bool check_problem(const Dmg& dmg, const InHandProblem& problem, const PlannerOp
   return true;
 }
 
+/// Target nodes per [arm][target index: 0 = p1*, 1 = p2*]: each arm's own node for each target,
+/// avoiding the nodes forbidden for that arm.
+using TargetNodes = std::array<std::array<NodeGrasp, 2>, 2>;
+
 /// The nodes of Algorithm 1's input: n1, n2 (the current grasps) into plan.starts and n1*, n2*
-/// (the targets p1*, p2*) into target_nodes, each within `search` [m]. On failure sets
-/// plan.status = kInfeasible with a message and returns false.
+/// (the targets p1*, p2*) into target_nodes, each within `search` [m]. A target may be
+/// unreachable for one arm (its candidates then have no path); a target that neither arm can
+/// take, or a start grasp off the DMG, sets plan.status = kInfeasible with a message and returns
+/// false.
 bool locate_nodes(const Dmg& dmg, const InHandProblem& problem, double search, InHandPlan& plan,
-                  std::array<NodeGrasp, 2>& target_nodes) {
+                  TargetNodes& target_nodes) {
   // n1, n2: the current grasps' nodes.
   for (std::size_t i = 0; i < 2; ++i) {
     plan.starts[i] = locate_grasp(dmg, problem.start[i], search);
@@ -150,13 +164,21 @@ bool locate_nodes(const Dmg& dmg, const InHandProblem& problem, double search, I
       return false;
     }
   }
-  // n1*, n2*: target nodes and angles for p1*, p2*.
-  for (std::size_t i = 0; i < 2; ++i) {
-    target_nodes[i] = select_target(dmg, problem.targets[i], search);
-    if (target_nodes[i].status != Status::kOk) {
+  // n1*, n2*: target nodes and angles for p1*, p2*, per arm.
+  for (std::size_t t = 0; t < 2; ++t) {
+    bool any = false;
+    for (std::size_t arm = 0; arm < 2; ++arm) {
+      target_nodes[arm][t] = select_target(dmg, problem.targets[t], search, problem.forbidden[arm],
+                                           problem.reach_angles[arm]);
+      any = any || target_nodes[arm][t].status == Status::kOk;
+    }
+    if (!any) {
       std::ostringstream m;
-      m << "target p" << i + 1 << "* = (" << problem.targets[i].x() << ", "
-        << problem.targets[i].y() << ") m has no DMG node within " << search << " m";
+      m << "target p" << t + 1 << "* = (" << problem.targets[t].x() << ", "
+        << problem.targets[t].y() << ") m has no DMG node within " << search << " m"
+        << (problem.forbidden[0] != nullptr || problem.forbidden[1] != nullptr
+                ? " that an arm can reach"
+                : "");
       plan.status = Status::kInfeasible;
       plan.message = m.str();
       return false;
@@ -180,14 +202,14 @@ PathQuery make_query(const InHandProblem& problem, const std::array<NodeGrasp, 2
 
 /// The four candidates of the two ORDEREDPATHS calls: k = 0, 1 the targets as given (n1 -> n1*,
 /// n2 -> n2*) in the orders 1-2 and 2-1; k = 2, 3 the targets swapped, in the same orders.
-void set_up_candidates(const std::array<NodeGrasp, 2>& target_nodes, InHandPlan& plan) {
+void set_up_candidates(const TargetNodes& target_nodes, InHandPlan& plan) {
   for (int k = 0; k < 4; ++k) {
     InHandCandidate& c = plan.candidates[static_cast<std::size_t>(k)];
     c.swapped_targets = k >= 2;
     c.order = (k % 2 == 0) ? std::array<Arm, 2>{Arm::kFirst, Arm::kSecond}
                            : std::array<Arm, 2>{Arm::kSecond, Arm::kFirst};
-    c.goals[0] = target_nodes[c.swapped_targets ? 1 : 0];
-    c.goals[1] = target_nodes[c.swapped_targets ? 0 : 1];
+    c.goals[0] = target_nodes[0][c.swapped_targets ? 1 : 0];
+    c.goals[1] = target_nodes[1][c.swapped_targets ? 0 : 1];
   }
 }
 
@@ -208,15 +230,20 @@ StartBoxes start_footprint_boxes(const Dmg& dmg, const InHandProblem& problem,
 /// Algorithm 1 are four (arm, target) pairs, each searched once here as a first leg; the edges
 /// each search evaluated are kept in ws.evaluated for second_leg().
 void first_legs(const Dmg& dmg, const InHandProblem& problem, const PlannerOptions& options,
-                const std::array<NodeGrasp, 2>& starts,
-                const std::array<NodeGrasp, 2>& target_nodes, InHandWorkspace& ws,
-                FirstLegs& first_leg) {
+                const std::array<NodeGrasp, 2>& starts, const TargetNodes& target_nodes,
+                InHandWorkspace& ws, FirstLegs& first_leg) {
   for (std::size_t n = 0; n < 2; ++n) {
     const std::size_t m = 1 - n;
     ws.obstacles.add_gripper(dmg.gripper(), problem.start[m].p, problem.start[m].theta,
                              options.gripper_clearance);  // ADDGRIPPEROBSTACLE(m_start)
     for (std::size_t t = 0; t < 2; ++t) {
-      shortest_path(dmg, make_query(problem, starts, ws.obstacles, n, target_nodes[t]),
+      if (target_nodes[n][t].status != Status::kOk) {  // no node of this arm near the target
+        first_leg[n][t] = DmgPath{};
+        first_leg[n][t].status = Status::kNoPath;
+        ws.evaluated[n][t].clear();
+        continue;
+      }
+      shortest_path(dmg, make_query(problem, starts, ws.obstacles, n, target_nodes[n][t]),
                     options.path, ws.dijkstra, first_leg[n][t]);
       const auto& seen = ws.dijkstra.evaluated_edges();
       ws.evaluated[n][t].assign(seen.begin(), seen.end());
@@ -240,6 +267,10 @@ void second_leg(const Dmg& dmg, const InHandProblem& problem, const PlannerOptio
   const std::size_t target_n = c.swapped_targets ? 1 - n : n;  // index of n's target p*
   const std::size_t target_m = 1 - target_n;
   c.paths[n] = first_leg[n][target_n];
+  if (c.goals[n].status != Status::kOk || c.goals[m].status != Status::kOk) {
+    c.paths[m] = first_leg[m][target_m];  // a leg without a goal node: the candidate has no path
+    return;
+  }
   const Vector2 n_goal_p =
       options.exact_endpoints ? problem.targets[target_n] : dmg.node(c.goals[n].node).p;
   const auto shapes =
@@ -346,7 +377,10 @@ void report_failure(const InHandProblem& problem, InHandPlan& plan) {
       bool first = true;
       for (Arm a : c.order) {
         const auto i = static_cast<std::size_t>(arm_index(a));
-        if (!c.paths[i].ok()) {
+        if (!c.paths[i].ok() && c.goals[i].status != Status::kOk) {
+          m << (first ? "" : ", ") << "arm " << i + 1 << ": no node it can reach near its target";
+          first = false;
+        } else if (!c.paths[i].ok()) {
           m << (first ? "" : ", ")
             << describe_leg(
                    static_cast<int>(i), plan.starts[i].node, c.goals[i].node, c.paths[i].status,
@@ -401,7 +435,7 @@ InHandPlan find_in_hand_paths(const Dmg& dmg, const InHandProblem& problem,
   if (!check_problem(dmg, problem, options, plan)) return plan;
   const double search = options.grasp_search_distance > 0.0 ? options.grasp_search_distance
                                                             : 1.5 * dmg.options().resolution;
-  std::array<NodeGrasp, 2> target_nodes;
+  TargetNodes target_nodes;
   if (!locate_nodes(dmg, problem, search, plan, target_nodes)) return plan;
   ws.obstacles = ObstacleSet{};
   if (problem.objects != nullptr) {

@@ -26,7 +26,8 @@ NodeGrasp locate_grasp(const Dmg& dmg, const Grasp& grasp, double max_distance) 
   return out;
 }
 
-NodeGrasp select_target(const Dmg& dmg, const Vector2& p_star, double max_distance) {
+NodeGrasp select_target(const Dmg& dmg, const Vector2& p_star, double max_distance,
+                        const NodeMask* forbidden, const std::vector<double>* angles) {
   NodeGrasp out;
   if (!p_star.allFinite() || !std::isfinite(max_distance)) {
     out.status = Status::kInvalidInput;
@@ -40,7 +41,10 @@ NodeGrasp select_target(const Dmg& dmg, const Vector2& p_star, double max_distan
     const auto [first, last] = dmg.nodes_at_grid_point(g);
     double best = -std::numeric_limits<double>::infinity();
     double best_tie = std::numeric_limits<double>::infinity();
+    bool found = false;
     for (std::uint32_t n = first; n < last; ++n) {
+      if (forbidden != nullptr && forbidden->forbidden(n)) continue;
+      found = true;
       const DmgNode& node = dmg.node(n);
       for (std::uint32_t s = 0; s < node.samples.count; ++s) {
         const double theta = dmg.sample_angle((node.samples.first + s) % K);
@@ -54,6 +58,11 @@ NodeGrasp select_target(const Dmg& dmg, const Vector2& p_star, double max_distan
           out.clearance = c;
         }
       }
+    }
+    if (!found) return false;  // every node here is forbidden: try the next grid point
+    if (angles != nullptr) {
+      out.theta = wrap_angle((*angles)[out.node]);
+      out.clearance = distance(palm_shape(dmg.gripper(), dmg.node(out.node).p, out.theta), outline);
     }
     out.status = Status::kOk;
     return true;

@@ -171,21 +171,19 @@ TEST(CliPlanMotion, TrajectoryCsvWithoutMotionIsAUsageError) {
   EXPECT_NE(run.err.find("--no-motion"), std::string::npos) << run.err;
 }
 
-TEST(CliPlanMotion, AnUnreachableGraspIsReportedPerArmWithoutFailingThePlan) {
-  // The far (-y) long edge is out of the YuMi's reach at the default tray pose
-  // (docs/motion.md): the DMG plan exists, the motion of the arm sent there does not.
+TEST(CliPlanMotion, TheFarEdgeIsReachedAtAnAngleTheArmReaches) {
+  // The far (-y) long edge is out of the YuMi's reach with the approach normal to it at the
+  // default tray pose (docs/motion.md). The planner's reach flood (motion/reach_map.hpp) finds
+  // the angles the arm does reach there, so the plan has a motion for both arms.
   const std::string scenario = write_file("plan_motion_far.yaml", kMotionScenario);
-  // The paper's ordering: this move would overload arm 2 (limit 2.65 N), which load-aware
-  // ordering refuses before any motion is planned.
   const auto run = run_cli({"plan", "--scenario", scenario, "--target1", "-0.06", "-0.095",
                             "--target2", "0.12", "-0.01", "--ordering", "paper"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto out = nlohmann::json::parse(run.out);
   ASSERT_EQ(out.at("status"), "ok") << run.out;
   const auto& motion = out.at("motion");
-  EXPECT_NE(motion.at("status"), "ok");
-  EXPECT_NE(motion.at("message").get<std::string>().find("arm"), std::string::npos);
-  EXPECT_FALSE(motion.contains("execution_time_s"));
+  EXPECT_EQ(motion.at("status"), "ok") << motion.dump();
+  EXPECT_GT(motion.at("execution_time_s").get<double>(), 0.0);
 }
 
 }  // namespace

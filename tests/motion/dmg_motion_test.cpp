@@ -96,7 +96,6 @@ TEST(DmgPathsToTrajectories, FarCornerTargetFailsClearly) {
       solve_grasp_ik(model, Arm::kSecond, path.front(), X_BT, tray.thickness, JointVector::Zero());
   ASSERT_EQ(g.status, Status::kOk);
   MotionOptions o;
-  o.ik.time_budget = 0.0;
   o.ik.max_attempts = 50;
   const ArmMotionResult m =
       plan_sliding_motion(model, Arm::kSecond, path, X_BT, tray.thickness, g.q, o);

@@ -67,7 +67,6 @@ TEST(PlanSlidingMotion, FingersStayOnTheTrayAndEveryLimitHolds) {
 TEST(PlanSlidingMotion, ReportsAnUnreachablePath) {
   const YumiModel model;
   MotionOptions o;
-  o.ik.time_budget = 0.0;
   o.ik.max_attempts = 5;
   RigidTransform X_BT = default_tray_pose();
   X_BT.translation().x() += 1.5;  // the tray 1.5 m further away

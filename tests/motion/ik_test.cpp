@@ -1,5 +1,8 @@
 // IK: success rate on random reachable poses, FK verification of every answer, determinism,
 // the preference for solutions near the seed, and clear statuses for unreachable poses.
+#include <atomic>
+#include <thread>
+
 #include <gtest/gtest.h>
 
 #include <random>
@@ -18,7 +21,6 @@ TEST_P(IkPerArm, SolvesAtLeast995PercentOfRandomReachablePoses) {
   const YumiModel model;
   const ArmChain& chain = model.chain(GetParam());
   IkOptions o;
-  o.time_budget = 0.0;  // deterministic: count attempts, not wall time (Debug/ASan are slow)
   const IkSolver ik(chain, o);
   std::mt19937 rng(2024);
   int solved = 0;
@@ -44,7 +46,6 @@ INSTANTIATE_TEST_SUITE_P(BothArms, IkPerArm, ::testing::Values(YumiSide::kRight,
 TEST(IkSolver, IsDeterministicForEqualInputs) {
   const YumiModel model;
   IkOptions o;
-  o.time_budget = 0.0;
   const IkSolver ik(model.chain(YumiSide::kLeft), o);
   std::mt19937 rng(5);
   for (int i = 0; i < 50; ++i) {
@@ -107,7 +108,6 @@ TEST(IkSolver, PrefersThePreferredPostureInTheNullSpace) {
 TEST(IkSolver, UnreachablePoseGivesNoSolution) {
   const YumiModel model;
   IkOptions o;
-  o.time_budget = 0.0;
   o.max_attempts = 20;
   const IkSolver ik(model.chain(YumiSide::kRight), o);
   RigidTransform X = RigidTransform::Identity();
@@ -118,15 +118,29 @@ TEST(IkSolver, UnreachablePoseGivesNoSolution) {
   EXPECT_GT(r.position_error, 1.0);
 }
 
-TEST(IkSolver, TimeBudgetGivesTimeout) {
+TEST(IkSolver, BudgetCountsIterationsNotTime) {
+  // The same unreachable solve twice, the second while another thread keeps a core busy: the
+  // same attempts, iterations and best point (no decision depends on a clock).
   const YumiModel model;
   IkOptions o;
-  o.time_budget = 1e-4;
-  o.max_attempts = 1000000;
+  o.max_attempts = 50;
   const IkSolver ik(model.chain(YumiSide::kRight), o);
   RigidTransform X = RigidTransform::Identity();
-  X.translation() = Vector3(2.0, 0.0, 0.5);
-  EXPECT_EQ(ik.solve(X, JointVector::Zero()).status, Status::kTimeout);
+  X.translation() = Vector3(0.9, 0.1, 0.4);
+  const IkResult a = ik.solve(X, JointVector::Zero());
+  std::atomic<bool> stop{false};
+  std::thread busy([&stop] {
+    volatile double x = 1.0;
+    while (!stop.load()) x = x * 1.0000001 + 1e-9;
+  });
+  const IkResult b = ik.solve(X, JointVector::Zero());
+  stop = true;
+  busy.join();
+  EXPECT_EQ(a.status, Status::kNoSolution);
+  EXPECT_EQ(a.attempts, 50);
+  EXPECT_LE(a.iterations, o.max_attempts * o.max_iterations);
+  EXPECT_EQ(a.iterations, b.iterations);
+  EXPECT_EQ(a.q, b.q);
 }
 
 TEST(IkSolver, NonFiniteInputIsInvalid) {

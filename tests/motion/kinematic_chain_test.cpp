@@ -1,5 +1,5 @@
-// Forward kinematics against the independent check values of docs/yumi_facts.md, the Jacobian against
-// finite differences, and the chain's argument checks.
+// Forward kinematics against the independent check values of docs/yumi_facts.md, the Jacobian
+// against finite differences, and the chain's argument checks.
 #include <gtest/gtest.h>
 
 #include <random>

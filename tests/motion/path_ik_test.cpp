@@ -91,7 +91,6 @@ TEST(SolvePathIk, FlippingTheGripperMidPathIsAJump) {
 TEST(SolvePathIk, UnreachablePoseFailsWithItsIndex) {
   const YumiModel model;
   IkOptions o;
-  o.time_budget = 0.0;
   o.max_attempts = 10;
   const IkSolver solver(model.chain(Arm::kFirst), o);
   const RigidTransform X_BT = default_tray_pose();
@@ -130,7 +129,6 @@ TEST(DefaultTrayPose, BothArmsReachTheirShortEdgeAndTheNearLongEdge) {
   const YumiModel model;
   const RigidTransform X_BT = default_tray_pose();
   IkOptions o;
-  o.time_budget = 0.0;
   o.max_attempts = 60;  // the wrong flip is often unreachable: do not spend 300 restarts on it
   for (Arm arm : {Arm::kFirst, Arm::kSecond}) {
     const double x_edge = arm == Arm::kFirst ? -0.14 : 0.14;

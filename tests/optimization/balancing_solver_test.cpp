@@ -300,6 +300,31 @@ TEST(GraspRegion, EdgeBandCoversTheRingAndProjects) {
             std::string::npos);
 }
 
+TEST(GraspRegion, CutToPointsKeepsTheSlicesNearThePoints) {
+  // A 0.30 x 0.02 strip along x; allowed points every 1 cm from x = -0.10 to -0.05 and from
+  // 0.05 to 0.12, on the strip's midline: two slices, from half a spacing before each run's
+  // first point to half a spacing after its last.
+  const GraspRegion strip = GraspRegion::rectangle(-0.15, -0.01, 0.15, 0.01, "strip");
+  std::vector<Vector2> points;
+  for (int i = -10; i <= -5; ++i) points.emplace_back(0.01 * i, 0.0);
+  for (int i = 5; i <= 12; ++i) points.emplace_back(0.01 * i, 0.0);
+  points.emplace_back(0.0, 0.5);  // far outside the strip: ignored
+  const auto pieces = cut_to_points(strip, points, 0.01);
+  ASSERT_EQ(pieces.size(), 2u);
+  const GraspRegion cut(pieces, "cut");
+  double area = 0.0;
+  for (const auto& p : pieces) area += p.area();
+  EXPECT_NEAR(area, (0.06 + 0.08) * 0.02, 1e-12);
+  EXPECT_TRUE(cut.contains(Vector2(-0.105, 0.009)));
+  EXPECT_FALSE(cut.contains(Vector2(-0.106, 0.0)));
+  EXPECT_FALSE(cut.contains(Vector2(0.0, 0.0)));  // the gap
+  EXPECT_TRUE(cut.contains(Vector2(0.125, -0.009)));
+  EXPECT_FALSE(cut.contains(Vector2(0.126, 0.0)));
+  EXPECT_TRUE(cut_to_points(strip, {}, 0.01).empty());
+  EXPECT_NE(error_of([&] { cut_to_points(strip, points, 0.0); }).find("spacing"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace wrench_balancing::optimization
 

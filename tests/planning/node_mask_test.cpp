@@ -177,13 +177,12 @@ TEST_F(NodeMaskTest, Algorithm1AvoidsAssignmentsAnArmCannotReach) {
   EXPECT_FALSE(plan.candidates[0].paths[0].ok());  // arm 1 -> p1* is impossible
   EXPECT_FALSE(plan.candidates[1].paths[0].ok());
 
-  // Both arms barred from p1*'s corner: no candidate, and the message names the legs.
+  // Both arms barred from p1*'s corner: no arm has a node near p1*, and the message says so.
   p.forbidden = {&arm1, &arm1};
   const InHandPlan none = find_in_hand_paths(dmg(), p, options, ws);
-  EXPECT_EQ(none.status, Status::kNoPath);
-  EXPECT_NE(none.message.find("arm 1 node"), std::string::npos) << none.message;
-  EXPECT_NE(none.message.find("arm 2 node"), std::string::npos) << none.message;
-  EXPECT_NE(none.message.find("goal node forbidden"), std::string::npos) << none.message;
+  EXPECT_EQ(none.status, Status::kInfeasible);
+  EXPECT_NE(none.message.find("target p1*"), std::string::npos) << none.message;
+  EXPECT_NE(none.message.find("that an arm can reach"), std::string::npos) << none.message;
 
   const NodeMask wrong(3);
   p.forbidden = {nullptr, &wrong};

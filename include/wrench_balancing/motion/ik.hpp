@@ -3,7 +3,7 @@
 /// Inverse kinematics of a 7-joint arm for a full 6-D pose: a joint-limited Levenberg-Marquardt
 /// (damped least-squares Newton) iteration with a null-space preference, restarted from random
 /// joint vectors when it stalls (the idea that makes TRAC-IK robust: a local Newton solver plus
-/// seeded random restarts inside a time budget).
+/// seeded random restarts; the budget counts attempts and iterations, never wall-clock time).
 ///
 /// Each iteration solves (J J^T + lambda I) y = e - J z and steps dq = J^T y + z, where e is the
 /// 6-D pose error and z the preferred joint motion (toward the preferred posture and away from
@@ -12,8 +12,8 @@
 /// posture (the seed by default) and away from the joint limits.
 ///
 /// Determinism: restarts draw from a std::mt19937 seeded with IkOptions::seed at every solve(),
-/// so equal inputs give equal outputs unless the wall-clock time budget runs out first (set
-/// time_budget = 0 to rely on max_attempts alone).
+/// and the budget is max_attempts x max_iterations, so equal inputs give equal outputs on any
+/// machine under any load (a wall-clock budget would make a busy machine plan differently).
 
 #include <cstdint>
 #include <random>
@@ -26,7 +26,6 @@ namespace wrench_balancing::motion {
 /// Options of IkSolver. Units: m, rad, s.
 struct IkOptions {
   double tolerance = 1e-5;        ///< |position error| [m] and |rotation error| [rad] limit
-  double time_budget = 0.02;      ///< wall-clock budget per solve [s]; 0 = no time limit
   int max_attempts = 300;         ///< first attempt from the seed + random restarts
   int max_iterations = 60;        ///< iterations per attempt before a restart
   double initial_damping = 1e-3;  ///< lambda at the start of an attempt
@@ -40,7 +39,7 @@ struct IkOptions {
 
 /// Result of one IK solve. q is meaningful only when status == kOk.
 struct IkResult {
-  Status status = Status::kNoSolution;  ///< kOk, kNoSolution (attempts exhausted), kTimeout
+  Status status = Status::kNoSolution;  ///< kOk, kNoSolution (attempts exhausted), kInvalidInput
   JointVector q = JointVector::Zero();  ///< joint positions [rad], within limits
   double position_error = 0.0;          ///< [m] at q (or at the best point found)
   double rotation_error = 0.0;          ///< [rad]

@@ -107,6 +107,21 @@ GraspRegions side_regions(const model::TrayModel& tray, const model::GripperMode
 std::vector<model::Polygon2> without_pieces(const std::vector<model::Polygon2>& pieces,
                                             const std::vector<std::size_t>& exclude);
 
+/// Keeps the part of each piece with normal . p <= offset (normal need not be unit), dropping
+/// pieces left with less than GraspRegion::kMinPieceArea.
+std::vector<model::Polygon2> clip_pieces(const std::vector<model::Polygon2>& pieces,
+                                         const Vector2& normal, double offset);
+
+/// The parts of a region near allowed grid points (e.g. the DMG nodes an arm can reach), for
+/// Problem 1 to pick only targets the planner can execute. Along each piece's long direction
+/// (its longest edge: for an edge band, the tray edge) the positions of the points within 0.75
+/// `spacing` of the piece form runs without a gap wider than 1.5 `spacing`; each run keeps the
+/// slice of the piece from half a spacing before its first point to half a spacing after its
+/// last. Pieces without a point are dropped; the result may be empty.
+/// @throws std::invalid_argument for a non-positive spacing.
+std::vector<model::Polygon2> cut_to_points(const GraspRegion& region,
+                                           const std::vector<Vector2>& points, double spacing);
+
 /// Keeps the part of each piece on one side of the line x = x_split (x <= x_split when `lower`),
 /// dropping pieces left with less than GraspRegion::kMinPieceArea.
 std::vector<model::Polygon2> clip_pieces_x(const std::vector<model::Polygon2>& pieces,

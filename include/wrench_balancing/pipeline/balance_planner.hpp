@@ -62,7 +62,11 @@ struct BalancePlan {
   /// Largest predicted load on each arm at any configuration of the sequence [N], [N m].
   std::array<double, 2> peak_force{};
   std::array<double, 2> peak_torque{};
+  /// DMG nodes each arm can reach at the request's tray pose (motion/reach_map.hpp); 0 when the
+  /// planner did not compute reach (reach off, or no motion asked for).
+  std::array<std::size_t, 2> reachable_nodes{};
   double optimize_ms = 0.0, dmg_ms = 0.0, motion_ms = 0.0, total_ms = 0.0;
+  double reach_ms = 0.0;  ///< part of total_ms spent on reach (0 when cached)
 };
 
 class BalancePlanner {

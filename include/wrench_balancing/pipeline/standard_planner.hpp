@@ -1,6 +1,9 @@
 #pragma once
 /// @file
 /// The paper's planning pipeline (Section III-C) as a BalancePlanner:
+///   0. (beyond the paper) each arm's reach over the DMG at the request's tray pose, by IK
+///      (motion/reach_map.hpp): Problem 1's regions are cut to the reachable parts and Algorithm 1
+///      never enters a node the arm cannot reach, so a plan is never refused for reach late;
 ///   1. Problem 1 (eq. 10-11) by multi-start SLSQP from the current grasps -> p1*, p2*;
 ///   2. target nodes and angles on the DMG, Algorithm 1 (load-aware by default) -> contact
 ///      paths and the arm order;
@@ -16,6 +19,7 @@
 #include <wrench_balancing/model/gripper.hpp>
 #include <wrench_balancing/model/tray.hpp>
 #include <wrench_balancing/motion/execution_plan.hpp>
+#include <wrench_balancing/motion/reach_map.hpp>
 #include <wrench_balancing/motion/sliding_motion.hpp>
 #include <wrench_balancing/optimization/balancing_solver.hpp>
 #include <wrench_balancing/optimization/grasp_region.hpp>
@@ -38,13 +42,17 @@ struct StandardPlannerConfig {
   /// (optimization::with_force_tie_break); 0 (default) solves `weights` exactly.
   double force_tie_break = 0.0;
   /// The grasp regions g_i(p_i) <= 0; default: each grasp on its side, in the graspable band,
-  /// without the outline edges in `unreachable_edges`.
+  /// without the outline edges in `unreachable_edges`. With `use_reach`, each request cuts them
+  /// to the parts the arm reaches.
   optimization::GraspRegions regions;
   bool regions_set = false;  ///< false: side_regions(tray, gripper, ..., unreachable_edges)
-  /// Outline edges the arms cannot reach (edge i joins vertex i to i+1). Default {0}: the paper
-  /// tray's far (-y) long edge, which the YuMi cannot reach with the approach normal to it at
-  /// motion::default_tray_pose() (docs/motion.md).
-  std::vector<std::size_t> unreachable_edges{0};
+  /// Outline edges left out of the default regions (edge i joins vertex i to i+1): a user
+  /// override. Reach itself comes from IK (`use_reach`); default none.
+  std::vector<std::size_t> unreachable_edges;
+  /// Restrict planning to what each arm reaches at the request's tray pose (when the request
+  /// asks for motion). Off: the planner finds out in the motion step, as the paper's does.
+  bool use_reach = true;
+  motion::ReachOptions reach;
   optimization::MultiStartOptions multistart;
   optimization::SolverOptions solver;
   planning::DmgOptions dmg;
@@ -58,6 +66,9 @@ class StandardPlanner final : public BalancePlanner {
  public:
   /// Builds the DMG of the tray. Throws std::invalid_argument for invalid models or options.
   explicit StandardPlanner(const StandardPlannerConfig& config);
+  // The reach cache points into the planner's own DMG and robot model.
+  StandardPlanner(const StandardPlanner&) = delete;
+  StandardPlanner& operator=(const StandardPlanner&) = delete;
 
   std::unique_ptr<BalancePlan> plan(const PlanRequest& request) override;
 
@@ -75,10 +86,16 @@ class StandardPlanner final : public BalancePlanner {
   const planning::InHandPlan& last_in_hand() const noexcept { return last_in_hand_; }
   /// The objects the planner avoids (StandardPlannerConfig::known_objects).
   const planning::ObstacleSet& objects() const noexcept { return objects_; }
+  /// Reach floods computed so far per arm (the cache keeps them while the pose holds).
+  std::array<int, 2> reach_floods() const noexcept { return reach_cache_.floods(); }
 
  private:
   /// Peak predicted loads over the whole sequence (the arms move in `order`, arm order[n] along
   /// *moves[n]) and the balance after it, into `plan`.
+  /// Step 0: each arm's reach for `request` into reach_[], and Problem 1's regions cut to it.
+  /// Returns false (and sets `message`) when an arm can reach no part of its region.
+  bool update_reach(const PlanRequest& request, BalancePlan& plan, std::string& message);
+
   static void track_loads(const PlanRequest& request, const std::array<int, 2>& order,
                           const std::array<const planning::ContactPath*, 2>& moves,
                           BalancePlan& plan);
@@ -88,6 +105,10 @@ class StandardPlanner final : public BalancePlanner {
   motion::YumiModel yumi_;
   planning::InHandWorkspace workspace_;
   planning::ObstacleSet objects_;
+  motion::ReachCache reach_cache_;
+  std::array<const motion::ArmReach*, 2> reach_{nullptr, nullptr};  ///< this request's, or null
+  std::array<int, 2> regions_floods_{-1, -1};  ///< floods the cut regions were made from
+  optimization::GraspRegions reach_regions_;   ///< config_.regions cut to the arms' reach
   optimization::BalancingResult last_opt_;
   planning::InHandProblem in_hand_problem_;
   planning::InHandPlan last_in_hand_;

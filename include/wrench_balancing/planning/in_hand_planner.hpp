@@ -87,6 +87,9 @@ struct InHandProblem {
   /// configurations its arm cannot reach (inverse kinematics); null allows every node. The start
   /// node is exempt; a leg whose goal is forbidden has no path. Size = the DMG's node count.
   std::array<const NodeMask*, 2> forbidden{nullptr, nullptr};
+  /// Per arm: the angle at which the arm reaches each node (size = node count), used as the
+  /// target angle at the chosen target node (select_target); null: the clearance-maximising one.
+  std::array<const std::vector<double>*, 2> reach_angles{nullptr, nullptr};
 };
 
 /// One of the four candidates of Algorithm 1.

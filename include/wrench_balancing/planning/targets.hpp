@@ -6,10 +6,12 @@
 /// for a straight edge that is the edge normal).
 
 #include <cstdint>
+#include <vector>
 
 #include <wrench_balancing/core/status.hpp>
 #include <wrench_balancing/core/types.hpp>
 #include <wrench_balancing/planning/dmg.hpp>
+#include <wrench_balancing/planning/node_mask.hpp>
 
 namespace wrench_balancing::planning {
 
@@ -36,7 +38,13 @@ NodeGrasp locate_grasp(const Dmg& dmg, const Grasp& grasp, double max_distance);
 /// The target node for the optimiser's p* [m]: at the nearest graspable grid point within
 /// `max_distance` [m], the sampled angle (over all of that point's nodes) that maximises the
 /// distance between the palm and the tray outline; ties go to the angle closest to the inward
-/// normal of the nearest outline edge.
-NodeGrasp select_target(const Dmg& dmg, const Vector2& p_star, double max_distance);
+/// normal of the nearest outline edge. Nodes set in `forbidden` (e.g. where the arm cannot
+/// reach, motion/reach_map.hpp) are skipped, and so are grid points with no other node; null
+/// allows every node. With `angles` (one per node, e.g. the angle at which the arm is known to
+/// reach it), the chosen node's angle is angles[node] instead of the clearance-maximising one.
+/// `forbidden` and `angles` must cover the DMG's nodes.
+NodeGrasp select_target(const Dmg& dmg, const Vector2& p_star, double max_distance,
+                        const NodeMask* forbidden = nullptr,
+                        const std::vector<double>* angles = nullptr);
 
 }  // namespace wrench_balancing::planning
