@@ -56,8 +56,7 @@ scenario::Scenario make_run(const SeriesSpec& spec, std::uint32_t seed) {
   s.balancing.force_tie_break = spec.tie_break;
   s.balancing.regions.preset =
       scenario::RegionPreset::kSides;  // the paper kept each grasp on its side of the tray
-  // The YuMi cannot reach the far (-y) long edge with the approach normal to it (docs/motion.md).
-  s.balancing.regions.exclude_edges = {0};
+  // Which parts of the tray the arms reach comes from the planner's IK flood (motion/reach_map).
   s.estimation.observation_noise = 0.1;  // the paper's filter noise
   s.estimation.process_noise = 0.01;
   s.simulation.seed = seed;

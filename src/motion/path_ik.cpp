@@ -37,9 +37,17 @@ PathIkResult solve_path_ik(const IkSolver& solver, const std::vector<RigidTransf
   std::mt19937 rng(options.seed);
   std::uniform_real_distribution<double> u(-options.retry_radius, options.retry_radius);
   JointVector q_prev = q_start;
+  // A pose that must lie within max_joint_jump of the previous solution gains nothing from the
+  // solver's random restarts over the whole joint space (their answers would jump): it gets one
+  // local attempt and then the restarts near the previous solution below. This also keeps an
+  // unreachable path cheap to refuse (tens of iterations per retry, not the whole budget).
+  IkOptions local_options = solver.options();
+  local_options.max_attempts = 1;
+  const IkSolver local(solver.chain(), local_options);
   for (std::size_t k = 0; k < poses.size(); ++k) {
     const bool check_jump = k > 0 || first_near_start;
-    IkResult r = solver.solve(poses[k], q_prev);
+    const IkSolver& ik = check_jump ? local : solver;
+    IkResult r = ik.solve(poses[k], q_prev);
     ++result.stats.solves;
     result.stats.iterations += r.iterations;
     bool jumped = r.status == Status::kOk && check_jump &&
@@ -58,7 +66,7 @@ PathIkResult solve_path_ik(const IkSolver& solver, const std::vector<RigidTransf
       for (int t = 0; t < options.jump_retries && best_jump > options.max_joint_jump; ++t) {
         JointVector seed = q_prev;
         for (int i = 0; i < kYumiJoints; ++i) seed[i] += u(rng);
-        const IkResult rr = solver.solve(poses[k], solver.chain().clamp(seed), q_prev);
+        const IkResult rr = local.solve(poses[k], solver.chain().clamp(seed), q_prev);
         ++result.stats.solves;
         ++result.stats.jump_retries;
         result.stats.iterations += rr.iterations;

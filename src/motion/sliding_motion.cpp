@@ -82,6 +82,7 @@ ArmMotionResult plan_sliding_motion(const YumiModel& model, planning::Arm arm,
       solve_path_ik(solver, out.poses, q_start, options.path_ik, out.starts_on_path);
   out.ik_stats = ik.stats;
   out.ik_failure = ik.failure;
+  out.failed_contact = ik.failed_index;
   if (ik.status != Status::kOk) {
     out.status = ik.status;
     out.message = "path IK failed at contact " + std::to_string(ik.failed_index) + " of " +

@@ -211,35 +211,75 @@ std::vector<model::Polygon2> cut_to_points(const GraspRegion& region,
     throw_invalid_argument("cut_to_points", "spacing", spacing, "must be positive and finite");
   }
   std::vector<model::Polygon2> out;
-  const double near = 0.75 * spacing;  // a grid point within half a diagonal cell of the piece
+  const double h = 0.5 * spacing;
   for (const ConvexPiece& piece : region.pieces()) {
-    // The piece's long direction: its longest edge (for an edge band, the tray's edge).
+    // The piece's axes: d along its longest edge (for an edge band, the tray's edge), e across.
     const auto& v = piece.polygon.vertices();
     Vector2 d = Vector2::UnitX();
     double longest = 0.0;
     for (std::size_t i = 0; i < v.size(); ++i) {
-      const Vector2 e = v[(i + 1) % v.size()] - v[i];
-      if (e.norm() > longest) {
-        longest = e.norm();
-        d = e / e.norm();
+      const Vector2 edge = v[(i + 1) % v.size()] - v[i];
+      if (edge.norm() > longest) {
+        longest = edge.norm();
+        d = edge / edge.norm();
       }
     }
-    std::vector<double> s;
+    const Vector2 e(-d.y(), d.x());
+    // The points in (or within half a cell of) the piece, as (row across, position along).
+    std::vector<std::pair<long, double>> cells;
     for (const Vector2& p : points) {
-      if (p.allFinite() && piece.violation(p) <= near) s.push_back(d.dot(p));
+      if (!p.allFinite() || piece.violation(p) > h) continue;
+      cells.emplace_back(std::lround(e.dot(p) / spacing), d.dot(p));
     }
-    std::sort(s.begin(), s.end());
-    // Runs of positions with no gap wider than 1.5 grid cells; each run keeps its slice.
+    std::sort(cells.begin(), cells.end());
+    // Each row's runs: no gap wider than 1.5 cells.
+    struct Run {
+      long row;
+      double lo, hi;
+    };
+    constexpr double kOpen = 1e3;  // [m]: past any tray
+    std::vector<Run> runs;
     std::size_t first = 0;
-    for (std::size_t i = 1; i <= s.size(); ++i) {
-      if (i < s.size() && s[i] - s[i - 1] <= 1.5 * spacing) continue;
-      if (i > first) {
-        std::vector<model::Polygon2> slice{piece.polygon};
-        slice = clip_pieces(slice, d, s[i - 1] + 0.5 * spacing);
-        slice = clip_pieces(slice, -d, -(s[first] - 0.5 * spacing));
-        out.insert(out.end(), slice.begin(), slice.end());
+    for (std::size_t i = 1; i <= cells.size(); ++i) {
+      if (i < cells.size() && cells[i].first == cells[i - 1].first &&
+          cells[i].second - cells[i - 1].second <= 1.5 * spacing) {
+        continue;
       }
+      Run run{cells[first].first, cells[first].second, cells[i - 1].second};
+      // An end one cell from the piece's own boundary is open: the piece ends there anyway, so
+      // rows cut only by the piece's slanted ends (an edge band's corners) still merge.
+      const Vector2 row_point = e * (static_cast<double>(run.row) * spacing);
+      if (piece.violation(row_point + d * (run.hi + spacing)) > 0.0) run.hi = kOpen;
+      if (piece.violation(row_point + d * (run.lo - spacing)) > 0.0) run.lo = -kOpen;
+      runs.push_back(run);
       first = i;
+    }
+    // Runs of consecutive rows whose ends agree within 1.5 cells merge into one slice over
+    // their common extent (fewer pieces: Problem 1 runs its starts per pair of pieces).
+    std::vector<bool> used(runs.size(), false);
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      if (used[i]) continue;
+      used[i] = true;
+      double lo = runs[i].lo, hi = runs[i].hi;
+      long row_hi = runs[i].row;
+      for (std::size_t j = i + 1; j < runs.size(); ++j) {
+        if (used[j] || runs[j].row > row_hi + 1) continue;
+        if (runs[j].row != row_hi + 1) continue;
+        if (std::abs(runs[j].lo - lo) > 1.5 * spacing ||
+            std::abs(runs[j].hi - hi) > 1.5 * spacing) {
+          continue;
+        }
+        used[j] = true;
+        lo = std::max(lo, runs[j].lo);
+        hi = std::min(hi, runs[j].hi);
+        row_hi = runs[j].row;
+      }
+      std::vector<model::Polygon2> slice{piece.polygon};
+      slice = clip_pieces(slice, d, hi + h);
+      slice = clip_pieces(slice, -d, -(lo - h));
+      slice = clip_pieces(slice, e, static_cast<double>(row_hi) * spacing + h);
+      slice = clip_pieces(slice, -e, -(static_cast<double>(runs[i].row) * spacing - h));
+      out.insert(out.end(), slice.begin(), slice.end());
     }
   }
   return out;

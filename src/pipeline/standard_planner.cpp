@@ -4,6 +4,7 @@
 #include <chrono>
 #include <stdexcept>
 
+#include <wrench_balancing/core/assert.hpp>
 #include <wrench_balancing/model/wrench_model.hpp>
 
 namespace wrench_balancing::pipeline {
@@ -67,19 +68,40 @@ StandardPlanner::StandardPlanner(const StandardPlannerConfig& config)
     config_.regions_set = true;
   }
   config_.in_hand.validate();
+  if (config_.reach_retries < 0) {
+    throw_invalid_argument("StandardPlannerConfig", "reach_retries", config_.reach_retries,
+                           "must be >= 0");
+  }
   config_.multistart.validate();
   config_.solver.validate();
   objects_.add_objects(config_.known_objects);
   reach_regions_ = config_.regions;
 }
 
-bool StandardPlanner::update_reach(const PlanRequest& request, BalancePlan& plan,
-                                   std::string& message) {
+bool StandardPlanner::reachable_target(int arm, const Vector2& p) const {
+  if (reach_[k(arm)] == nullptr) return true;
+  const double search = config_.in_hand.grasp_search_distance > 0.0
+                            ? config_.in_hand.grasp_search_distance
+                            : 1.5 * dmg_.options().resolution;
+  return planning::select_target(dmg_, p, search, &reach_[k(arm)]->forbidden).status == Status::kOk;
+}
+
+bool StandardPlanner::forbid_near(int arm, const Vector2& p) {
+  planning::NodeMask& mask = retry_masks_[k(arm)];
+  if (in_hand_problem_.forbidden[k(arm)] != &mask) mask = reach_[k(arm)]->forbidden;
+  const std::size_t before = mask.count();
+  dmg_.visit_grid_points_near(p, dmg_.options().resolution, [&](std::size_t g) {
+    const auto [first, last] = dmg_.nodes_at_grid_point(g);
+    for (std::uint32_t n = first; n < last; ++n) mask.forbid(n);
+    return false;  // every grid point within the distance
+  });
+  return mask.count() > before;
+}
+
+void StandardPlanner::update_reach(const PlanRequest& request, BalancePlan& plan) {
   reach_ = {nullptr, nullptr};
   if (!config_.use_reach || !request.plan_motion) {
-    reach_regions_ = config_.regions;
-    regions_floods_ = {-1, -1};
-    return true;
+    return;
   }
   const auto t0 = Clock::now();
   const double search = config_.in_hand.grasp_search_distance > 0.0
@@ -97,6 +119,10 @@ bool StandardPlanner::update_reach(const PlanRequest& request, BalancePlan& plan
     reach_[k(i)] = &r;
     plan.reachable_nodes[k(i)] = r.reachable;
   }
+  plan.reach_ms = ms_since(t0);
+}
+
+bool StandardPlanner::cut_regions(std::string& message) {
   // Problem 1's regions cut to the reachable nodes (recut only when a flood was recomputed).
   const std::array<int, 2> floods = reach_cache_.floods();
   for (int i = 0; i < 2; ++i) {
@@ -118,14 +144,12 @@ bool StandardPlanner::update_reach(const PlanRequest& request, BalancePlan& plan
         message = "reach: arm " + std::to_string(i + 1) +
                   " can reach no point of its grasp region at this tray pose (" +
                   std::to_string(reach_[k(i)]->reachable) + " DMG nodes reachable)";
-        plan.reach_ms = ms_since(t0);
         return false;
       }
       cut = optimization::GraspRegion(pieces, "reachable region " + std::to_string(i + 1));
     }
     regions_floods_[k(i)] = source;
   }
-  plan.reach_ms = ms_since(t0);
   return true;
 }
 
@@ -146,10 +170,7 @@ std::unique_ptr<BalancePlan> StandardPlanner::plan(const PlanRequest& request) {
       predict_balance(request.grasps[0].p_T, request.grasps[1].p_T, request.p_com, request.f_com);
 
   // 0. Each arm's reach at this tray pose (cached while the pose and the IK branch hold).
-  {
-    std::string message;
-    if (!update_reach(request, *plan, message)) return fail(Status::kNoSolution, message);
-  }
+  update_reach(request, *plan);
 
   // 1. Problem 1 (eq. 10), started from the current grasps among the other starts; or the
   // caller's targets.
@@ -163,12 +184,25 @@ std::unique_ptr<BalancePlan> StandardPlanner::plan(const PlanRequest& request) {
     problem.p_com = request.p_com;
     problem.f_com = request.f_com;
     problem.weights = solved_weights();
-    problem.region1 = reach_regions_.region1;
-    problem.region2 = reach_regions_.region2;
+    problem.region1 = config_.regions.region1;
+    problem.region2 = config_.regions.region2;
     optimization::MultiStartOptions multistart = config_.multistart;
     multistart.initial = optimization::GraspPair{request.grasps[0].p_T, request.grasps[1].p_T};
     try {
       last_opt_ = optimization::solve_global(problem, multistart, config_.solver);
+      // An optimum an arm cannot reach: Problem 1 again on the regions cut to the arms' reach
+      // (more, smaller pieces, so slower: only when needed).
+      if (!reachable_target(0, last_opt_.p1) || !reachable_target(1, last_opt_.p2)) {
+        std::string message;
+        if (!cut_regions(message)) return fail(Status::kNoSolution, message);
+        problem.region1 = reach_regions_.region1;
+        problem.region2 = reach_regions_.region2;
+        // Many small pieces: fewer starts per pair (the pairs already spread the starts).
+        multistart.grid_starts = std::min(multistart.grid_starts, 1);
+        multistart.random_starts = 0;
+        last_opt_ = optimization::solve_global(problem, multistart, config_.solver);
+        plan->regions_cut_to_reach = true;
+      }
     } catch (const std::invalid_argument& e) {  // bad input only: other errors are bugs
       return fail(Status::kInvalidInput, std::string("optimiser: ") + e.what());
     }
@@ -179,72 +213,102 @@ std::unique_ptr<BalancePlan> StandardPlanner::plan(const PlanRequest& request) {
     targets = {last_opt_.p1, last_opt_.p2};
   }
 
-  // 2. Algorithm 1 on the DMG.
-  t0 = Clock::now();
+  // 2-3. Algorithm 1, then each arm's motion. The reach flood reached each node at one angle;
+  // when the IK refuses a path part-way (it arrives at another angle, or by another route), the
+  // nodes near where it failed are forbidden for that arm and Algorithm 1 runs again, at most
+  // `reach_retries` times (lazy checking, as lazy PRMs check edges only on the found path).
   planning::InHandProblem& in_hand = in_hand_problem_;
   for (int i = 0; i < 2; ++i) {
     in_hand.start[k(i)] = {request.grasps[k(i)].p_T, request.grasps[k(i)].theta};
-  }
-  in_hand.targets = targets;
-  in_hand.objects = &objects_;
-  for (int i = 0; i < 2; ++i) {
     in_hand.forbidden[k(i)] = reach_[k(i)] != nullptr ? &reach_[k(i)]->forbidden : nullptr;
     in_hand.reach_angles[k(i)] = reach_[k(i)] != nullptr ? &reach_[k(i)]->theta : nullptr;
   }
+  in_hand.targets = targets;
+  in_hand.objects = &objects_;
   in_hand.p_com = request.p_com;
   in_hand.f_com = request.f_com;
-  last_in_hand_ = planning::find_in_hand_paths(dmg_, in_hand, config_.in_hand, workspace_);
-  plan->dmg_ms = ms_since(t0);
-  if (last_in_hand_.status != Status::kOk) {
-    return fail(last_in_hand_.status, "Algorithm 1: " + last_in_hand_.message);
-  }
-  for (int i = 0; i < 2; ++i) {
-    plan->paths[k(i)] = last_in_hand_.contact_paths[k(i)];
-    plan->targets[k(i)] =
-        plan->paths[k(i)].empty() ? request.grasps[k(i)] : plan->paths[k(i)].back();
-  }
-  plan->order = {static_cast<int>(last_in_hand_.order[0]),
-                 static_cast<int>(last_in_hand_.order[1])};
-
-  if (!request.plan_motion) {
-    std::array<const planning::ContactPath*, 2> moves{};
-    for (int n = 0; n < 2; ++n) moves[k(n)] = &plan->paths[k(plan->order[k(n)])];
-    track_loads(request, plan->order, moves, *plan);
-    plan->status = Status::kOk;
-    plan->total_ms = ms_since(t_start);
-    return plan;
-  }
-
-  // 3. Motion of each arm (the other arm holds still, so each plans from the current joints).
-  t0 = Clock::now();
   std::vector<const motion::ArmMotionResult*> order;
-  for (int n = 0; n < 2; ++n) {
-    const int arm = plan->order[k(n)];
-    const planning::ContactPath& path = plan->paths[k(arm)];
-    motion::ArmMotionResult& m = plan->motions[k(arm)];
-    if (path.size() < 2) {  // this arm stays where it is
-      m.status = Status::kOk;
-      m.arm = static_cast<planning::Arm>(arm);
-      m.duration = 0.0;
-      continue;
+  for (int attempt = 0;; ++attempt) {
+    t0 = Clock::now();
+    last_in_hand_ = planning::find_in_hand_paths(dmg_, in_hand, config_.in_hand, workspace_);
+    plan->dmg_ms += ms_since(t0);
+    if (last_in_hand_.status != Status::kOk) {
+      return fail(last_in_hand_.status, "Algorithm 1: " + last_in_hand_.message +
+                                            (attempt > 0 ? " (after " + std::to_string(attempt) +
+                                                               " paths the IK refused part-way)"
+                                                         : std::string()));
     }
-    try {
-      m = motion::plan_sliding_motion(yumi_, static_cast<planning::Arm>(arm), path, request.X_BT,
-                                      config_.tray.thickness, request.q[k(arm)], config_.motion);
-    } catch (const std::invalid_argument& e) {  // bad input only: other errors are bugs
-      return fail(Status::kInvalidInput, std::string("motion: ") + e.what());
+    for (int i = 0; i < 2; ++i) {
+      plan->paths[k(i)] = last_in_hand_.contact_paths[k(i)];
+      plan->targets[k(i)] =
+          plan->paths[k(i)].empty() ? request.grasps[k(i)] : plan->paths[k(i)].back();
     }
-    if (m.status == Status::kOk) order.push_back(&m);
-  }
-  plan->motion_ms = ms_since(t0);
-  // Each arm's motion is planned even when the other's failed (they are independent: the other
-  // arm holds), so that a report can say which arms can move.
-  for (int n = 0; n < 2; ++n) {
-    const int arm = plan->order[k(n)];
-    const motion::ArmMotionResult& m = plan->motions[k(arm)];
-    if (m.status != Status::kOk) {
-      return fail(m.status, "motion of arm " + std::to_string(arm + 1) + ": " + m.message);
+    plan->order = {static_cast<int>(last_in_hand_.order[0]),
+                   static_cast<int>(last_in_hand_.order[1])};
+
+    if (!request.plan_motion) {
+      std::array<const planning::ContactPath*, 2> moves{};
+      for (int n = 0; n < 2; ++n) moves[k(n)] = &plan->paths[k(plan->order[k(n)])];
+      track_loads(request, plan->order, moves, *plan);
+      plan->status = Status::kOk;
+      plan->total_ms = ms_since(t_start);
+      return plan;
     }
+
+    // 3. Motion of each arm (the other arm holds still, so each plans from the current joints).
+    t0 = Clock::now();
+    order.clear();
+    for (int n = 0; n < 2; ++n) {
+      const int arm = plan->order[k(n)];
+      const planning::ContactPath& path = plan->paths[k(arm)];
+      motion::ArmMotionResult& m = plan->motions[k(arm)];
+      if (path.size() < 2) {  // this arm stays where it is
+        m = motion::ArmMotionResult{};
+        m.status = Status::kOk;
+        m.arm = static_cast<planning::Arm>(arm);
+        m.duration = 0.0;
+        continue;
+      }
+      try {
+        m = motion::plan_sliding_motion(yumi_, static_cast<planning::Arm>(arm), path, request.X_BT,
+                                        config_.tray.thickness, request.q[k(arm)], config_.motion);
+      } catch (const std::invalid_argument& e) {  // bad input only: other errors are bugs
+        return fail(Status::kInvalidInput, std::string("motion: ") + e.what());
+      }
+      if (m.status == Status::kOk) order.push_back(&m);
+    }
+    plan->motion_ms += ms_since(t0);
+    // Each arm's motion is planned even when the other's failed (they are independent: the
+    // other arm holds), so that a report can say which arms can move.
+    int refused = -1;  // an arm whose path the IK refused part-way, to retry without
+    bool all_ok = true;
+    for (int n = 0; n < 2; ++n) {
+      const int arm = plan->order[k(n)];
+      const motion::ArmMotionResult& m = plan->motions[k(arm)];
+      if (m.status == Status::kOk) continue;
+      all_ok = false;
+      const bool part_way = m.ik_failure == motion::PathIkFailure::kUnreachable ||
+                            m.ik_failure == motion::PathIkFailure::kJump;
+      if (refused < 0 && part_way && reach_[k(arm)] != nullptr &&
+          m.failed_contact < m.contacts.size()) {
+        refused = arm;
+      }
+    }
+    if (all_ok) break;
+    if (refused < 0 || attempt >= config_.reach_retries ||
+        !forbid_near(
+            refused,
+            plan->motions[k(refused)].contacts[plan->motions[k(refused)].failed_contact].p_T)) {
+      for (int n = 0; n < 2; ++n) {
+        const int arm = plan->order[k(n)];
+        const motion::ArmMotionResult& m = plan->motions[k(arm)];
+        if (m.status != Status::kOk) {
+          return fail(m.status, "motion of arm " + std::to_string(arm + 1) + ": " + m.message);
+        }
+      }
+    }
+    in_hand.forbidden[k(refused)] = &retry_masks_[k(refused)];
+    ++plan->reach_retries;
   }
 
   // Loads at every interpolated configuration of the sequence.

@@ -69,8 +69,11 @@ pipeline::StandardPlannerConfig planner_config_from(const scenario::Scenario& s,
                                                       : planning::ObstaclePolicy::kPenalize;
   p.in_hand.path.penalty_factor = s.planning.obstacle_cost;
   p.in_hand.mode = s.planning.ordering;
-  p.in_hand.limits.max_force = {limits.max_force, limits.max_force};
-  p.in_hand.limits.max_torque = {limits.max_torque, limits.max_torque};
+  // The Balancer refuses a plan whose predicted peak load passes load_margin x the limit, so
+  // load-aware ordering chooses among the candidates within that same bound.
+  const double margin = pipeline::BalancerOptions{}.load_margin;
+  p.in_hand.limits.max_force = {margin * limits.max_force, margin * limits.max_force};
+  p.in_hand.limits.max_torque = {margin * limits.max_torque, margin * limits.max_torque};
   return p;
 }
 

@@ -303,7 +303,7 @@ TEST(GraspRegion, EdgeBandCoversTheRingAndProjects) {
 TEST(GraspRegion, CutToPointsKeepsTheSlicesNearThePoints) {
   // A 0.30 x 0.02 strip along x; allowed points every 1 cm from x = -0.10 to -0.05 and from
   // 0.05 to 0.12, on the strip's midline: two slices, from half a spacing before each run's
-  // first point to half a spacing after its last.
+  // first point to half a spacing after its last, one spacing wide across the row.
   const GraspRegion strip = GraspRegion::rectangle(-0.15, -0.01, 0.15, 0.01, "strip");
   std::vector<Vector2> points;
   for (int i = -10; i <= -5; ++i) points.emplace_back(0.01 * i, 0.0);
@@ -314,13 +314,27 @@ TEST(GraspRegion, CutToPointsKeepsTheSlicesNearThePoints) {
   const GraspRegion cut(pieces, "cut");
   double area = 0.0;
   for (const auto& p : pieces) area += p.area();
-  EXPECT_NEAR(area, (0.06 + 0.08) * 0.02, 1e-12);
-  EXPECT_TRUE(cut.contains(Vector2(-0.105, 0.009)));
+  EXPECT_NEAR(area, (0.06 + 0.08) * 0.01, 1e-12);
+  EXPECT_TRUE(cut.contains(Vector2(-0.105, 0.0049)));
+  EXPECT_FALSE(cut.contains(Vector2(-0.08, 0.006)));
   EXPECT_FALSE(cut.contains(Vector2(-0.106, 0.0)));
   EXPECT_FALSE(cut.contains(Vector2(0.0, 0.0)));  // the gap
-  EXPECT_TRUE(cut.contains(Vector2(0.125, -0.009)));
+  EXPECT_TRUE(cut.contains(Vector2(0.125, -0.0049)));
   EXPECT_FALSE(cut.contains(Vector2(0.126, 0.0)));
   EXPECT_TRUE(cut_to_points(strip, {}, 0.01).empty());
+  // Two rows on a wider piece: x = 0, 0.01 and 0.03 at y = -0.01 (two runs: the 2 cm gap is
+  // wider than 1.5 cells) and x = 0.02 at y = 0.01.
+  const GraspRegion wide = GraspRegion::rectangle(-0.15, -0.03, 0.15, 0.03, "wide");
+  const auto rows = cut_to_points(
+      wide, {Vector2(0.0, -0.01), Vector2(0.01, -0.01), Vector2(0.03, -0.01), Vector2(0.02, 0.01)},
+      0.01);
+  ASSERT_EQ(rows.size(), 3u);
+  const GraspRegion two_rows(rows, "rows");
+  EXPECT_FALSE(two_rows.contains(Vector2(0.02, -0.01)));  // the gap in row 1
+  EXPECT_TRUE(two_rows.contains(Vector2(0.034, -0.014)));
+  EXPECT_FALSE(two_rows.contains(Vector2(0.01, 0.0)));   // between the rows
+  EXPECT_FALSE(two_rows.contains(Vector2(0.01, 0.01)));  // row 2 is only around x = 0.02
+  EXPECT_TRUE(two_rows.contains(Vector2(0.024, 0.014)));
   EXPECT_NE(error_of([&] { cut_to_points(strip, points, 0.0); }).find("spacing"),
             std::string::npos);
 }

@@ -38,6 +38,7 @@ struct ArmMotionResult {
   Status status = Status::kInvalidInput;
   std::string message;  ///< what failed, for people
   PathIkFailure ik_failure = PathIkFailure::kNone;
+  std::size_t failed_contact = 0;  ///< index into `contacts` where the IK failed (ik_failure set)
   planning::Arm arm = planning::Arm::kFirst;
   GraspFlip flip = GraspFlip::kUp;                     ///< which way up the gripper pinches
   bool starts_on_path = false;                         ///< q_start already held the first contact

@@ -113,11 +113,16 @@ std::vector<model::Polygon2> clip_pieces(const std::vector<model::Polygon2>& pie
                                          const Vector2& normal, double offset);
 
 /// The parts of a region near allowed grid points (e.g. the DMG nodes an arm can reach), for
-/// Problem 1 to pick only targets the planner can execute. Along each piece's long direction
-/// (its longest edge: for an edge band, the tray edge) the positions of the points within 0.75
-/// `spacing` of the piece form runs without a gap wider than 1.5 `spacing`; each run keeps the
-/// slice of the piece from half a spacing before its first point to half a spacing after its
-/// last. Pieces without a point are dropped; the result may be empty.
+/// Problem 1 to pick only targets the planner can execute: every point of the result lies
+/// within half a diagonal cell of an allowed point. In each piece's axes (along its longest
+/// edge, for an edge band the tray's edge, and across it) the points within half a `spacing` of
+/// the piece fall into rows one spacing apart; each row's runs without a gap wider than 1.5
+/// `spacing` keep the piece's slice one spacing wide across the row, from half a spacing before
+/// the run's first point to half a spacing after its last; runs of consecutive rows whose ends
+/// agree within 1.5 spacings merge into one slice over their common extent (Problem 1 runs its
+/// starts for every pair of pieces, so fewer pieces plan faster). Pieces without a point are
+/// dropped; the result may be empty. Grid points should lie on the rows (an axis-aligned grid for
+/// axis-aligned edges); elsewhere the slices still cover the points, with gaps between rows.
 /// @throws std::invalid_argument for a non-positive spacing.
 std::vector<model::Polygon2> cut_to_points(const GraspRegion& region,
                                            const std::vector<Vector2>& points, double spacing);

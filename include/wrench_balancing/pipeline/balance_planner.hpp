@@ -67,6 +67,10 @@ struct BalancePlan {
   std::array<std::size_t, 2> reachable_nodes{};
   double optimize_ms = 0.0, dmg_ms = 0.0, motion_ms = 0.0, total_ms = 0.0;
   double reach_ms = 0.0;  ///< part of total_ms spent on reach (0 when cached)
+  /// Paths the IK refused part-way and Algorithm 1 replanned without (StandardPlanner).
+  int reach_retries = 0;
+  /// Problem 1's optimum was out of reach, so it was solved again on the reachable regions.
+  bool regions_cut_to_reach = false;
 };
 
 class BalancePlanner {

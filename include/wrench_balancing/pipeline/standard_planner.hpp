@@ -2,8 +2,10 @@
 /// @file
 /// The paper's planning pipeline (Section III-C) as a BalancePlanner:
 ///   0. (beyond the paper) each arm's reach over the DMG at the request's tray pose, by IK
-///      (motion/reach_map.hpp): Problem 1's regions are cut to the reachable parts and Algorithm 1
-///      never enters a node the arm cannot reach, so a plan is never refused for reach late;
+///      (motion/reach_map.hpp): when Problem 1's optimum is out of an arm's reach, Problem 1 is
+///      solved again on its regions cut to the reachable parts; Algorithm 1 never enters a node
+///      the arm cannot reach; a path the IK still refuses part-way is replanned without the
+///      nodes where it failed;
 ///   1. Problem 1 (eq. 10-11) by multi-start SLSQP from the current grasps -> p1*, p2*;
 ///   2. target nodes and angles on the DMG, Algorithm 1 (load-aware by default) -> contact
 ///      paths and the arm order;
@@ -53,6 +55,9 @@ struct StandardPlannerConfig {
   /// asks for motion). Off: the planner finds out in the motion step, as the paper's does.
   bool use_reach = true;
   motion::ReachOptions reach;
+  /// With reach: how many times a path the IK refuses part-way is replanned without the nodes
+  /// near where it failed (BalancePlan::reach_retries counts them).
+  int reach_retries = 8;
   optimization::MultiStartOptions multistart;
   optimization::SolverOptions solver;
   planning::DmgOptions dmg;
@@ -92,9 +97,16 @@ class StandardPlanner final : public BalancePlanner {
  private:
   /// Peak predicted loads over the whole sequence (the arms move in `order`, arm order[n] along
   /// *moves[n]) and the balance after it, into `plan`.
-  /// Step 0: each arm's reach for `request` into reach_[], and Problem 1's regions cut to it.
+  /// Step 0: each arm's reach for `request` into reach_[] (null where reach is not used).
+  void update_reach(const PlanRequest& request, BalancePlan& plan);
+  /// Problem 1's regions cut to reach_[] into reach_regions_ (recut only after a new flood).
   /// Returns false (and sets `message`) when an arm can reach no part of its region.
-  bool update_reach(const PlanRequest& request, BalancePlan& plan, std::string& message);
+  bool cut_regions(std::string& message);
+  /// True when `arm` reaches a DMG node near p (or reach is not in use for it).
+  bool reachable_target(int arm, const Vector2& p) const;
+  /// Forbids `arm` the nodes within one DMG cell of p (into retry_masks_, copied from its reach
+  /// mask on first use in a request). False when nothing new was forbidden.
+  bool forbid_near(int arm, const Vector2& p);
 
   static void track_loads(const PlanRequest& request, const std::array<int, 2>& order,
                           const std::array<const planning::ContactPath*, 2>& moves,
@@ -107,8 +119,9 @@ class StandardPlanner final : public BalancePlanner {
   planning::ObstacleSet objects_;
   motion::ReachCache reach_cache_;
   std::array<const motion::ArmReach*, 2> reach_{nullptr, nullptr};  ///< this request's, or null
-  std::array<int, 2> regions_floods_{-1, -1};  ///< floods the cut regions were made from
-  optimization::GraspRegions reach_regions_;   ///< config_.regions cut to the arms' reach
+  std::array<int, 2> regions_floods_{-1, -1};      ///< floods the cut regions were made from
+  optimization::GraspRegions reach_regions_;       ///< config_.regions cut to the arms' reach
+  std::array<planning::NodeMask, 2> retry_masks_;  ///< reach masks plus the refused nodes
   optimization::BalancingResult last_opt_;
   planning::InHandProblem in_hand_problem_;
   planning::InHandPlan last_in_hand_;
