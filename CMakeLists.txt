@@ -67,8 +67,10 @@ wrench_balancing_sources(WB_LIBRARY_SOURCES core model estimation optimization p
 add_library(wrench_balancing ${WB_LIBRARY_SOURCES})
 add_library(wrench_balancing::wrench_balancing ALIAS wrench_balancing)
 wrench_balancing_library_properties(wrench_balancing wrench_balancing)
+# Threads: the Balancer plans on a worker thread (pipeline/plan_worker.hpp).
+find_package(Threads REQUIRED)
 target_link_libraries(wrench_balancing
-  PUBLIC wrench_balancing::core
+  PUBLIC wrench_balancing::core Threads::Threads
   PRIVATE ${WRENCH_BALANCING_NLOPT_TARGET})
 target_compile_definitions(wrench_balancing PRIVATE
   WRENCH_BALANCING_VERSION_STRING="${PROJECT_VERSION}")

@@ -171,6 +171,16 @@ void run_simulate(const SimulateArguments& args) {
       j["execution_time_s"] = r.report.execution_time;
       j["p_com"] = to_json_array(r.report.p_com);
       j["order"] = {r.order[0] + 1, r.order[1] + 1};
+      // Per arm, the contacts it slid through, [x, y, theta] in T [m, rad], in execution order.
+      Json paths = Json::array();
+      for (const planning::ContactPath& path : r.executed) {
+        Json contacts = Json::array();
+        for (const planning::ContactWaypoint& c : path) {
+          contacts.push_back({c.p_T.x(), c.p_T.y(), c.theta});
+        }
+        paths.push_back(contacts);
+      }
+      j["paths"] = paths;
       if (!r.plan_message.empty()) j["plan_message"] = r.plan_message;
       requests.push_back(j);
     }

@@ -1,5 +1,6 @@
 #include <wrench_balancing/motion/reach_map.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <deque>
 #include <limits>
@@ -128,6 +129,34 @@ ArmReach compute_arm_reach(const YumiModel& model, planning::Arm arm, const plan
   }
   out.status = Status::kOk;
   return out;
+}
+
+bool turn_reachable(const YumiModel& model, planning::Arm arm, const planning::Dmg& dmg,
+                    const ArmReach& reach, double tray_thickness, std::uint32_t node, double theta,
+                    const ReachOptions& options) {
+  if (!reach.ok() || node >= reach.forbidden.size() || reach.forbidden.forbidden(node) ||
+      !std::isfinite(theta)) {
+    return false;
+  }
+  IkOptions ik = options.ik;
+  ik.max_attempts = 1;
+  const IkSolver solver(model.chain(arm), ik);
+  const double from = reach.theta[node];
+  const double turn = wrap_angle(theta - from);
+  const int steps = std::max(
+      1, static_cast<int>(std::ceil(std::abs(turn) / options.interpolation.max_angle_step)));
+  JointVector q = reach.q[node];
+  for (int s = 1; s <= steps; ++s) {
+    const double angle = from + turn * static_cast<double>(s) / steps;
+    const RigidTransform X =
+        reach.X_BT * grasp_pose_in_tray({dmg.node(node).p, angle}, tray_thickness, reach.flip);
+    const IkResult r = solver.solve(X, q);
+    if (r.status != Status::kOk || max_joint_difference(r.q, q) > options.max_joint_jump) {
+      return false;
+    }
+    q = r.q;
+  }
+  return true;
 }
 
 ReachCache::ReachCache(const YumiModel& model, const planning::Dmg& dmg, double tray_thickness,

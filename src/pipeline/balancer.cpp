@@ -52,7 +52,14 @@ Balancer::Balancer(const robot::Cell& cell, BalancePlanner& planner, const Balan
     throw_invalid_argument("BalancerOptions", "load_margin", options.load_margin,
                            "must be in (0, 1]");
   }
+  if (!(options.plan_deadline > 0.0) || !std::isfinite(options.plan_deadline)) {
+    throw_invalid_argument("BalancerOptions", "plan_deadline", options.plan_deadline,
+                           "must be positive and finite");
+  }
+  if (options.plan_in_worker) worker_ = std::make_unique<PlanWorker>(planner);
 }
+
+Balancer::~Balancer() = default;
 
 ReturnType Balancer::start() {
   std::array<robot::Component*, 7> components{
@@ -104,16 +111,25 @@ void Balancer::reset() noexcept {
   enter(BalancerState::kIdle, cell_.clock->now());
 }
 
+void Balancer::wait_for_planner() {
+  if (worker_) worker_->wait_idle();
+}
+
 void Balancer::run_until(Time t_end) {
   Time t = cell_.clock->now();
   while (t < t_end - 1e-12) {
     tick();
+    if (cell_.clock->simulated()) wait_for_planner();  // simulated time stands still meanwhile
     t += options_.control_period;
     cell_.clock->sleep_until(t);
   }
 }
 
 void Balancer::enter(BalancerState s, Time now) {
+  if (plan_submitted_ && s != BalancerState::kPlanning) {  // e.g. a safety abort meanwhile
+    worker_->abandon();
+    plan_submitted_ = false;
+  }
   state_ = s;
   state_entered_ = now;
   telemetry_.state = s;
@@ -427,7 +443,7 @@ void Balancer::on_verifying(Time now) {
   }
 }
 
-void Balancer::do_planning(Time now) {
+PlanRequest Balancer::make_request() {
   report_.initial_force_error = f_e_mean_.mean().norm();
   report_.initial_torque_error = tau_e_mean_.mean().norm();
   for (int i = 0; i < 2; ++i) report_.initial_arm_force[k(i)] = arm_force_mean_[k(i)].mean().x();
@@ -455,23 +471,73 @@ void Balancer::do_planning(Time now) {
   report_.p_com = request.p_com;
   report_.com_covariance = request.com_covariance;
   report_.start_grasps = request.grasps;
-  const auto wall_start = std::chrono::steady_clock::now();
-  // The planner reports failures as a status; an exception out of it is a bug (or memory
-  // exhaustion). It must not escape the control tick: nothing moves, and the reason says so.
-  try {
-    plan_ = planner_.plan(request);
-  } catch (const std::exception& e) {
+  return request;
+}
+
+void Balancer::do_planning(Time now) {
+  if (!worker_) {  // inline: the tick waits for the planner (deterministic, for studies)
+    const PlanRequest request = make_request();
+    const auto wall_start = std::chrono::steady_clock::now();
+    std::unique_ptr<BalancePlan> plan;
+    std::string error;
+    // The planner reports failures as a status; an exception out of it is a bug (or memory
+    // exhaustion). It must not escape the control tick: nothing moves, and the reason says so.
+    try {
+      plan = planner_.plan(request);
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall_start)
+            .count();
+    take_plan(std::move(plan), ms, error, now);
+    return;
+  }
+  // In the worker: this tick hands the request over, later ticks look for the answer, and the
+  // arms hold meanwhile (tick() streams holds in this state).
+  if (!plan_submitted_) {
+    if (!worker_->submit(make_request())) {
+      // Still busy with an abandoned plan: wait for it, within the deadline.
+      if (now - state_entered_ > options_.plan_deadline) {
+        log_.record(now, EventKind::kPlanRejected, "planner still busy with an abandoned plan");
+        finish(BalanceOutcome::kPlanRejected, "planner still busy with an abandoned plan", now);
+      }
+      return;
+    }
+    plan_submitted_ = true;
+    plan_submitted_at_ = now;
+    return;
+  }
+  if (!worker_->ready()) {
+    if (now - plan_submitted_at_ > options_.plan_deadline) {
+      worker_->abandon();
+      plan_submitted_ = false;
+      log_.record(now, EventKind::kPlanRejected, "planning missed its deadline", -1,
+                  now - plan_submitted_at_);
+      finish(BalanceOutcome::kPlanRejected, "planning missed its deadline", now);
+    }
+    return;
+  }
+  plan_submitted_ = false;
+  double ms = 0.0;
+  std::string error;
+  std::unique_ptr<BalancePlan> plan = worker_->collect(ms, error);
+  take_plan(std::move(plan), ms, error, now);
+}
+
+void Balancer::take_plan(std::unique_ptr<BalancePlan> plan, double wall_ms,
+                         const std::string& error, Time now) {
+  if (!error.empty()) {
     plan_ = std::make_unique<BalancePlan>();  // keeps the message for the caller
     plan_->status = Status::kInternalError;
-    plan_->message = std::string("internal error in the planner (a bug): ") + e.what();
+    plan_->message = "internal error in the planner (a bug): " + error;
     constexpr std::string_view why = "internal error in the planner (a bug)";
     log_.record(now, EventKind::kPlanRejected, why);
     finish(BalanceOutcome::kPlanRejected, why, now);
     return;
   }
-  report_.plan_time_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall_start)
-          .count();
+  plan_ = std::move(plan);
+  report_.plan_time_ms = wall_ms;
   if (plan_ == nullptr || plan_->status != Status::kOk) {
     log_.record(now, EventKind::kPlanRejected, "planner found no plan");
     finish(BalanceOutcome::kPlanRejected, "planner found no plan", now);

@@ -221,7 +221,25 @@ std::unique_ptr<BalancePlan> StandardPlanner::plan(const PlanRequest& request) {
   for (int i = 0; i < 2; ++i) {
     in_hand.start[k(i)] = {request.grasps[k(i)].p_T, request.grasps[k(i)].theta};
     in_hand.forbidden[k(i)] = reach_[k(i)] != nullptr ? &reach_[k(i)]->forbidden : nullptr;
-    in_hand.reach_angles[k(i)] = reach_[k(i)] != nullptr ? &reach_[k(i)]->theta : nullptr;
+    in_hand.reach_angles[k(i)] = nullptr;
+    if (reach_[k(i)] == nullptr) continue;
+    // The target angle at each target node: the one the paper's rule prefers (the palm farthest
+    // from the edge) when the arm can turn to it there, else the angle the flood reached it at.
+    std::vector<double>& angles = target_angles_[k(i)];
+    angles = reach_[k(i)]->theta;
+    const double search = config_.in_hand.grasp_search_distance > 0.0
+                              ? config_.in_hand.grasp_search_distance
+                              : 1.5 * dmg_.options().resolution;
+    for (const Vector2& p : targets) {
+      const planning::NodeGrasp g =
+          planning::select_target(dmg_, p, search, &reach_[k(i)]->forbidden);
+      if (g.status == Status::kOk &&
+          motion::turn_reachable(yumi_, static_cast<planning::Arm>(i), dmg_, *reach_[k(i)],
+                                 config_.tray.thickness, g.node, g.theta, config_.reach)) {
+        angles[g.node] = g.theta;
+      }
+    }
+    in_hand.reach_angles[k(i)] = &angles;
   }
   in_hand.targets = targets;
   in_hand.objects = &objects_;

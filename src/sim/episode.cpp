@@ -53,6 +53,9 @@ RequestRecord request_record(const pipeline::Balancer& balancer) {
       record.paths = plan->paths;
       record.order = plan->order;
       record.predicted_peak_force = std::max(plan->peak_force[0], plan->peak_force[1]);
+      if (record.report.execution_time > 0.0) {
+        for (std::size_t i = 0; i < 2; ++i) record.executed[i] = plan->motions[i].contacts;
+      }
     }
   }
   return record;
@@ -79,8 +82,7 @@ EpisodeResult run_episode(backend::SimulatedCell& sim, pipeline::BalancePlanner&
                           const pipeline::BalancerOptions& balancer_options,
                           const EpisodeOptions& options) {
   if (!(options.duration > 0.0)) {
-    throw_invalid_argument("run_episode", "options.duration", options.duration,
-                           "must be positive");
+    throw_invalid_argument("run_episode", "options.duration", options.duration, "must be positive");
   }
   const auto wall_start = std::chrono::steady_clock::now();
   pipeline::Balancer balancer(sim.cell(), planner, balancer_options);
@@ -97,6 +99,9 @@ EpisodeResult run_episode(backend::SimulatedCell& sim, pipeline::BalancePlanner&
   double done_at = -1.0;
   while (sim.now() < options.duration - 1e-9) {
     balancer.tick();
+    // Simulated time stands still while the worker plans: the plan arrives at the next tick
+    // on any machine under any load (the run stays reproducible).
+    if (sim.cell().clock->simulated()) balancer.wait_for_planner();
     const backend::CellTruth& truth = sim.truth();
     if (sim.now() + 1e-12 >= next_trace) {
       next_trace += options.trace_period;
@@ -126,8 +131,9 @@ EpisodeResult run_episode(backend::SimulatedCell& sim, pipeline::BalancePlanner&
   if (result.dropped) {
     result.outcome = EpisodeOutcome::kDropped;
   } else if (result.requests.empty()) {
-    result.outcome = balancer.state() == pipeline::BalancerState::kAborted ? EpisodeOutcome::kAborted
-                                                                 : EpisodeOutcome::kNone;
+    result.outcome = balancer.state() == pipeline::BalancerState::kAborted
+                         ? EpisodeOutcome::kAborted
+                         : EpisodeOutcome::kNone;
   } else {
     result.outcome = outcome_of(result.requests.back().report.outcome);
   }

@@ -5,7 +5,8 @@
 // <= 5 ms median. The DMG is built once per tray and gripper (StandardPlanner's constructor),
 // so it is not part of a replan; its build time is in dmg_benchmark.
 //
-// The requests come from the mock cell (the arms' real joints on the paper tray) with the COM
+// The requests are the simulated cells' start (the arms' joints by IK at the initial grasps on
+// the paper tray) with the COM
 // cycled over eight places, so that consecutive replans are different problems.
 #include <benchmark/benchmark.h>
 
@@ -13,29 +14,42 @@
 #include <random>
 #include <vector>
 
+#include <wrench_balancing/backend/simulated_cell.hpp>
 #include <wrench_balancing/estimation/com_estimator.hpp>
-#include <wrench_balancing/mock/mock_cell.hpp>
 #include <wrench_balancing/model/wrench_model.hpp>
 #include <wrench_balancing/pipeline/standard_planner.hpp>
+#include <wrench_balancing/planning/targets.hpp>
 
 namespace {
 
 using namespace wrench_balancing;
 
+/// The planner of the first wave, for comparison: no reach flood, the far (-y) edge left out of
+/// Problem 1's regions by hand, and the motion step finding out what the arms cannot reach.
+pipeline::StandardPlannerConfig without_reach() {
+  pipeline::StandardPlannerConfig c;
+  c.use_reach = false;
+  c.unreachable_edges = {0};
+  return c;
+}
+
 struct ReplanSetup {
   pipeline::StandardPlanner planner{pipeline::StandardPlannerConfig{}};
+  pipeline::StandardPlanner planner_without_reach{without_reach()};
   std::vector<pipeline::PlanRequest> requests;
   std::vector<std::vector<estimation::ComMeasurement>> samples;  ///< 1 s at 100 Hz per request
 
   ReplanSetup() {
     backend::SimCellConfig config = backend::SimCellConfig::paper_cell();
-    mock::MockCell sim(config);
     pipeline::PlanRequest base;
+    const motion::YumiModel yumi(config.yumi);
     for (std::size_t i = 0; i < 2; ++i) {
-      robot::JointState js;
-      sim.cell().arms[i]->read(js);
-      base.q[i] = js.position;
+      // The joints the simulated cells start with: IK at the initial grasp (reading the mock's
+      // arms before they are activated gives no joints).
       base.grasps[i] = config.initial_grasps[i];
+      base.q[i] = backend::joints_at_grasp(yumi, static_cast<planning::Arm>(i), base.grasps[i],
+                                           config.X_BT, config.tray.thickness)
+                      .q;
     }
     base.X_BT = config.X_BT;
     base.com_covariance = 1e-6 * Matrix2::Identity();
@@ -53,12 +67,15 @@ struct ReplanSetup {
       const Vector3 p1(base.grasps[0].p_T.x(), base.grasps[0].p_T.y(), 0.0);
       const Vector3 p2(base.grasps[1].p_T.x(), base.grasps[1].p_T.y(), 0.0);
       const auto q = model::evaluate(p1, p2, r.p_com, r.f_com).quantities;
+      // The wrist torques of a real tray: equilibrium, split evenly between equal grasps
+      // (docs/conventions.md), not eq. (4)'s whole moment on each arm.
+      const Vector3 tau_each = 0.5 * (r.p_com.cross(r.f_com) - p1.cross(q.f1) - p2.cross(q.f2));
       std::vector<estimation::ComMeasurement> ms(100);
       for (auto& m : ms) {
         const Vector3 e1(noise(rng), noise(rng), noise(rng)),
             e2(noise(rng), noise(rng), noise(rng));
         m = estimation::ComMeasurement{
-            q.f1 + e1, q.tau1 + 0.1 * e1, q.f2 + e2, q.tau2 + 0.1 * e2, p1, p2};
+            q.f1 + e1, tau_each + 0.1 * e1, q.f2 + e2, tau_each + 0.1 * e2, p1, p2};
       }
       samples.push_back(std::move(ms));
     }
@@ -86,6 +103,44 @@ void BM_PlanFromEstimate(benchmark::State& state) {
   state.counters["plans_ok"] = static_cast<double>(ok) / static_cast<double>(runs);
 }
 BENCHMARK(BM_PlanFromEstimate)->DenseRange(0, 7)->Unit(benchmark::kMillisecond);
+
+/// The same without reach (without_reach()): a failed plan is slow there, because the IK
+/// spends its attempts on an unreachable contact before it says no.
+void BM_PlanFromEstimateWithoutReach(benchmark::State& state) {
+  ReplanSetup& s = setup();
+  const auto& request = s.requests[static_cast<std::size_t>(state.range(0))];
+  std::size_t ok = 0, runs = 0;
+  for (auto _ : state) {
+    const auto plan = s.planner_without_reach.plan(request);
+    benchmark::DoNotOptimize(plan.get());
+    ok += plan->status == Status::kOk ? 1 : 0;
+    ++runs;
+  }
+  state.counters["plans_ok"] = static_cast<double>(ok) / static_cast<double>(runs);
+}
+BENCHMARK(BM_PlanFromEstimateWithoutReach)->DenseRange(0, 7)->Unit(benchmark::kMillisecond);
+
+/// Each arm's reach flood alone (what a new tray pose costs once): argument = arm index.
+void BM_ReachFlood(benchmark::State& state) {
+  ReplanSetup& s = setup();
+  const auto arm = static_cast<planning::Arm>(state.range(0));
+  const pipeline::PlanRequest& r = s.requests[0];
+  const auto i = static_cast<std::size_t>(state.range(0));
+  const planning::Grasp grasp{r.grasps[i].p_T, r.grasps[i].theta};
+  const planning::Dmg& dmg = s.planner.dmg();
+  const std::uint32_t node = planning::locate_grasp(dmg, grasp, 0.0075).node;
+  const motion::YumiModel yumi;
+  std::size_t reachable = 0;
+  for (auto _ : state) {
+    const motion::ArmReach reach = motion::compute_arm_reach(
+        yumi, arm, dmg, r.X_BT, s.planner.config().tray.thickness, grasp, node, r.q[i]);
+    reachable = reach.reachable;
+    benchmark::DoNotOptimize(reach.forbidden.size());
+  }
+  state.counters["reachable_nodes"] = static_cast<double>(reachable);
+  state.counters["nodes"] = static_cast<double>(dmg.num_nodes());
+}
+BENCHMARK(BM_ReachFlood)->DenseRange(0, 1)->Unit(benchmark::kMillisecond);
 
 /// The whole replan: 100 estimator updates (one second of samples), then the plan above.
 void BM_WholeReplan(benchmark::State& state) {

@@ -1,5 +1,7 @@
 // `wrench_balancing simulate` (the README's main job) on an example scenario: the JSON summary,
 // and the files it writes are well-formed (pictures) and consistent (trace).
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -59,6 +61,26 @@ TEST(CliSimulate, TheDefaultDemoBalancesAndNoticesTheApple) {
   EXPECT_GT(json["requests"][1]["request_time_s"].get<double>(), 12.0);
   EXPECT_LT(json["requests"][1]["request_time_s"].get<double>(), 13.0);
   EXPECT_LT(json["final_torque_error_nm"].get<double>(), 0.01);
+  EXPECT_EQ(json["collisions"].get<int>(), 0);
+  // Each request's executed paths: per arm [x, y, theta] contacts, continuous (the motion
+  // layer's 5 mm / 0.05 rad steps), and at least one arm moved.
+  for (const auto& request : json["requests"]) {
+    const auto& paths = request.at("paths");
+    ASSERT_EQ(paths.size(), 2u);
+    std::size_t moved = 0;
+    for (const auto& path : paths) {
+      moved += path.empty() ? 0U : 1U;
+      for (std::size_t k = 1; k < path.size(); ++k) {
+        const double dx = path[k][0].get<double>() - path[k - 1][0].get<double>();
+        const double dy = path[k][1].get<double>() - path[k - 1][1].get<double>();
+        EXPECT_LE(std::hypot(dx, dy), 0.005 + 1e-9);
+        const double dtheta =
+            std::remainder(path[k][2].get<double>() - path[k - 1][2].get<double>(), 2.0 * M_PI);
+        EXPECT_LE(std::abs(dtheta), 0.05 + 1e-9);
+      }
+    }
+    EXPECT_GE(moved, 1u);
+  }
 }
 
 TEST(CliSimulate, ALoadTheArmsCannotCarryIsRefusedBeforeAnythingMoves) {

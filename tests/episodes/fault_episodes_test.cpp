@@ -75,6 +75,7 @@ class FaultEpisode : public ::testing::Test {
     int seen = 0;
     while (sim.now() < duration && !sim.truth().dropped) {
       balancer.tick();
+      balancer.wait_for_planner();  // simulated time stands still while the worker plans
       std::array<robot::JointVector, 2> q;
       for (std::size_t a = 0; a < 2; ++a) {
         robot::JointState js;

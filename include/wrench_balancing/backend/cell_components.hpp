@@ -148,6 +148,7 @@ class SimClock final : public robot::Clock {
   explicit SimClock(SimulatedCell& cell) : cell_(cell) {}
   robot::Time now() const noexcept override { return cell_.now(); }
   void sleep_until(robot::Time t) override { cell_.advance_to(t); }
+  bool simulated() const noexcept override { return true; }
 
  private:
   SimulatedCell& cell_;

@@ -78,6 +78,13 @@ ArmReach compute_arm_reach(const YumiModel& model, planning::Arm arm, const plan
                            const planning::Grasp& start, std::uint32_t start_node,
                            const JointVector& q_now, const ReachOptions& options = {});
 
+/// True when the arm, holding node `node` of `reach` at the flood's angle and joints, can turn
+/// in place to `theta` (interpolated at the flood's resolution, local IK steps, the jump rule):
+/// e.g. to the angle a target would rather be grasped at than the one the flood arrived with.
+bool turn_reachable(const YumiModel& model, planning::Arm arm, const planning::Dmg& dmg,
+                    const ArmReach& reach, double tray_thickness, std::uint32_t node, double theta,
+                    const ReachOptions& options = {});
+
 /// Per-arm reach, recomputed only when needed: when the tray pose moved beyond the tolerances,
 /// when the arm's grasp node is not allowed in the cached flood, or when the arm's joints are
 /// more than max_joint_jump from the flood's solution at that node (another IK branch).

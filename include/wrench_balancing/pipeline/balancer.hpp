@@ -17,6 +17,7 @@
 #include <chrono>
 #include <limits>
 #include <memory>
+#include <string>
 #include <string_view>
 
 #include <wrench_balancing/estimation/com_estimator.hpp>
@@ -25,6 +26,7 @@
 #include <wrench_balancing/motion/yumi_model.hpp>
 #include <wrench_balancing/pipeline/balance_planner.hpp>
 #include <wrench_balancing/pipeline/event_log.hpp>
+#include <wrench_balancing/pipeline/plan_worker.hpp>
 #include <wrench_balancing/pipeline/safety_monitor.hpp>
 #include <wrench_balancing/robot/interfaces.hpp>
 
@@ -135,6 +137,12 @@ struct BalancerOptions {
   double torque_weight = 10.0;  ///< per N m
   double load_margin = 0.95;    ///< planned peak loads must stay below margin * limit
   bool auto_rebalance = true;   ///< re-balance when the COM moves (beyond the paper)
+  /// Plan on a worker thread (pipeline/plan_worker.hpp) while the tick keeps streaming holds;
+  /// false: the tick that plans waits for the planner (deterministic timing, for studies).
+  bool plan_in_worker = true;
+  /// A plan not ready this long after it was asked for is abandoned ("planning missed its
+  /// deadline") [s, the cell's clock].
+  double plan_deadline = 5.0;
 };
 
 /// What the Balancer measured in the last tick (all in T; loads are the tray's wrench at p_i).
@@ -177,6 +185,10 @@ class Balancer {
   /// @param planner plans the moves; must outlive the Balancer
   /// Throws std::invalid_argument for an incomplete cell or invalid options.
   Balancer(const robot::Cell& cell, BalancePlanner& planner, const BalancerOptions& options);
+  /// Waits for a plan in progress on the worker (the planner cannot be interrupted).
+  ~Balancer();
+  Balancer(const Balancer&) = delete;
+  Balancer& operator=(const Balancer&) = delete;
 
   /// Configures and activates every component; kError names nothing — see log().
   robot::ReturnType start();
@@ -190,8 +202,14 @@ class Balancer {
 
   /// One control cycle at the clock's current time. Call every control_period.
   void tick();
-  /// Ticks on the cell's clock until `t_end` (sleeping between ticks).
+  /// Ticks on the cell's clock until `t_end` (sleeping between ticks). On a simulated clock
+  /// it waits for a plan in progress after each tick (wait_for_planner()).
   void run_until(robot::Time t_end);
+  /// Blocks until the worker has no plan in progress (nothing with plan_in_worker = false).
+  /// For simulations that hold simulated time still while planning (sim::run_episode calls it
+  /// after every tick, so that a plan arrives at the tick after it was asked for, on any
+  /// machine), and for tests. Never call it from a real-time loop.
+  void wait_for_planner();
 
   BalancerState state() const noexcept { return state_; }
   const BalancerTelemetry& telemetry() const noexcept { return telemetry_; }
@@ -225,7 +243,11 @@ class Balancer {
   void on_idle(robot::Time now);
   void on_estimating(bool usable, robot::Time now);
   void on_verifying(robot::Time now);
+  PlanRequest make_request();
   void do_planning(robot::Time now);
+  /// The planner's answer (or the text of what it threw) -> checking, or the request ends.
+  void take_plan(std::unique_ptr<BalancePlan> plan, double wall_ms, const std::string& error,
+                 robot::Time now);
   void do_checking(robot::Time now);
   void do_executing(robot::Time now);
 
@@ -273,6 +295,11 @@ class Balancer {
   robot::Time trace_checkpoint_time_ = 0.0;
   bool covariance_settled_ = false;
   std::array<Mean, 2> arm_force_mean_;
+
+  // Planning on the worker (null with plan_in_worker = false).
+  std::unique_ptr<PlanWorker> worker_;
+  bool plan_submitted_ = false;
+  robot::Time plan_submitted_at_ = 0.0;
 
   // Execution.
   std::unique_ptr<BalancePlan> plan_;

@@ -119,9 +119,10 @@ class StandardPlanner final : public BalancePlanner {
   planning::ObstacleSet objects_;
   motion::ReachCache reach_cache_;
   std::array<const motion::ArmReach*, 2> reach_{nullptr, nullptr};  ///< this request's, or null
-  std::array<int, 2> regions_floods_{-1, -1};      ///< floods the cut regions were made from
-  optimization::GraspRegions reach_regions_;       ///< config_.regions cut to the arms' reach
-  std::array<planning::NodeMask, 2> retry_masks_;  ///< reach masks plus the refused nodes
+  std::array<int, 2> regions_floods_{-1, -1};         ///< floods the cut regions were made from
+  optimization::GraspRegions reach_regions_;          ///< config_.regions cut to the arms' reach
+  std::array<planning::NodeMask, 2> retry_masks_;     ///< reach masks plus the refused nodes
+  std::array<std::vector<double>, 2> target_angles_;  ///< per node: the angle to aim at
   optimization::BalancingResult last_opt_;
   planning::InHandProblem in_hand_problem_;
   planning::InHandPlan last_in_hand_;

@@ -64,6 +64,9 @@ class Clock {
   virtual Time now() const noexcept = 0;
   /// Blocks until `t` (wall clock) or advances the simulation to `t` (mock).
   virtual void sleep_until(Time t) = 0;
+  /// True for a simulation's clock: time advances only through sleep_until, so a loop may wait
+  /// for slow work (a plan) without the robot noticing. False for a wall clock.
+  virtual bool simulated() const noexcept { return false; }
 };
 
 inline constexpr int kArmJoints = 7;

@@ -77,7 +77,10 @@ constexpr std::string_view to_string(EpisodeOutcome o) noexcept {
 /// A finished request, with the plan's key facts.
 struct RequestRecord {
   pipeline::BalanceReport report;
-  std::array<planning::ContactPath, 2> paths{};  ///< empty when nothing moved
+  std::array<planning::ContactPath, 2> paths{};  ///< the plan's DMG paths; empty without a plan
+  /// Per arm, the contacts its motion followed (the interpolated path of the executed plan, in
+  /// execution order); empty when the arm did not move or the plan was not executed.
+  std::array<planning::ContactPath, 2> executed{};
   std::array<int, 2> order{0, 1};
   std::string plan_message;
   double predicted_peak_force = 0.0;  ///< max over arms [N]
