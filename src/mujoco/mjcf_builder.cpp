@@ -198,6 +198,10 @@ std::string build(const backend::SimCellConfig& config, const MujocoOptions& opt
         << "        <site name=\"wrist_sensor_" << i + 1 << "\" size=\"0.005\"/>\n"
         << "        <geom name=\"" << lower_pad_geom(i) << "\" type=\"box\"";
     xml.pose(X_S_lower);
+    // The supporting pad's contacts are softer than the default (docs/mujoco.md, "Supporting
+    // pad"); priority makes MuJoCo use this geom's solimp for its tray contacts.
+    xml << " priority=\"1\" solimp=\"" << options.support_pad_impedance << ' '
+        << std::max(options.support_pad_impedance, 0.9) << " 0.001\"";
     xml << " size=\"" << pad_ht << ' ' << pad_hw << ' ' << kPadHalfDepth << "\" contype=\""
         << kPadGroup << "\" conaffinity=\"" << kPadGroup << "\"/>\n"
         << "        <body name=\"" << finger_body(i) << '"';

@@ -251,6 +251,7 @@ struct MujocoCell::Impl {
   std::array<bool, 2> slip_reference_set{false, false};
   std::array<planning::ContactWaypoint, 2> slip_reference{};
   std::array<double, 2> time_without_contact{0.0, 0.0};
+  std::array<long, 2> support_losses{0, 0};
   double time_without_tray = 0.0;
   std::set<std::pair<int, int>> touching;  // finger/object and gripper/gripper geom pairs
 
@@ -374,12 +375,34 @@ struct MujocoCell::Impl {
       }
       mj_step(m.get(), d.get());
       ++steps;
+      count_support_losses();
     }
     // Contacts, forces, sensors and body poses are those mj_step computed before its last
     // integration, with the flanges where they were set: a consistent state 1 substep old. An
     // mj_forward here would evaluate the welds with the grippers integrated one substep past
     // their flanges and read a phantom force proportional to their speed (measured: 2.55 N for
     // a 0.23 kg gripper at 0.05 m/s).
+  }
+
+  // Counts the physics steps in which a closed gripper's supporting (lower, rigid) pad does not
+  // touch the tray: a pinched tray never leaves the pad it rests on, so each one is a bounce.
+  void count_support_losses() noexcept {
+    if (settling) return;
+    std::array<bool, 2> touches{false, false};
+    for (int c = 0; c < d->ncon; ++c) {
+      const mjContact& con = d->contact[c];
+      const int other = con.geom1 == tray_geom   ? con.geom2
+                        : con.geom2 == tray_geom ? con.geom1
+                                                 : -1;
+      for (int i = 0; i < 2; ++i)
+        touches[idx(i)] = touches[idx(i)] || other == ids[idx(i)].lower_pad;
+    }
+    for (int i = 0; i < 2; ++i) {
+      if (!touches[idx(i)] && grippers[idx(i)].mode != robot::GripperMode::kOpen &&
+          !truth.dropped) {
+        ++support_losses[idx(i)];
+      }
+    }
   }
 
   int gripper_of_pad(int geom) const {
@@ -623,6 +646,10 @@ MujocoCell::MujocoCell(const SimCellConfig& config, const MujocoOptions& options
     throw_invalid_argument("MujocoOptions", "contact_time_constant", options.contact_time_constant,
                            "must be at least twice the timestep (MuJoCo's stability limit)");
   }
+  if (!(options.support_pad_impedance > 0.0) || !(options.support_pad_impedance <= 0.99)) {
+    throw_invalid_argument("MujocoOptions", "support_pad_impedance", options.support_pad_impedance,
+                           "must be in (0, 0.99] (MuJoCo solimp)");
+  }
   if (!(options.pad_friction > 0.0) || !(options.finger_mass > 0.0) ||
       !(options.housing_mass > 0.0)) {
     throw_invalid_argument("MujocoOptions", "pad_friction/finger_mass/housing_mass",
@@ -767,6 +794,9 @@ RigidTransform MujocoCell::tray_pose() const { return impl_->X_BT; }
 Wrench MujocoCell::measured_wrench(int arm) const { return impl_->measured_wrench(arm); }
 double MujocoCell::tray_offset_from_tcp(int arm) const { return impl_->tray_offset_from_tcp(arm); }
 long MujocoCell::physics_steps() const noexcept { return impl_->steps; }
+long MujocoCell::support_losses(int arm) const noexcept {
+  return arm == 0 || arm == 1 ? impl_->support_losses[idx(arm)] : 0;
+}
 
 std::array<robot::JointVector, 2> MujocoCell::joint_positions() const {
   return {impl_->arms[0].q, impl_->arms[1].q};

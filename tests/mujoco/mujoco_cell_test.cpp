@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <functional>
 
 #include <wrench_balancing/estimation/ft_preprocessing.hpp>
 #include <wrench_balancing/motion/sliding_motion.hpp>
@@ -76,12 +77,22 @@ TEST(MujocoCell, ReportsItsBackendAndRejectsBadOptions) {
   EXPECT_FALSE(sim.truth().dropped) << sim.truth().failure;
   std::printf("tray mid-plane from the TCPs after settling: %.2f / %.2f um\n",
               1e6 * sim.tray_offset_from_tcp(0), 1e6 * sim.tray_offset_from_tcp(1));
-  EXPECT_LT(std::abs(sim.tray_offset_from_tcp(0)), 2e-5);
-  EXPECT_LT(std::abs(sim.tray_offset_from_tcp(1)), 2e-5);
+  // The settling servo leaves about 32 um with the soft supporting pads (0.1 N through the
+  // 3000 N/m mount), against a sag of 1.7 mm it started from.
+  EXPECT_LT(std::abs(sim.tray_offset_from_tcp(0)), 5e-5);
+  EXPECT_LT(std::abs(sim.tray_offset_from_tcp(1)), 5e-5);
   EXPECT_NE(sim.mjcf().find("<force name=\"wrist_force_1\""), std::string::npos);
   MujocoOptions bad;
   bad.contact_time_constant = bad.timestep;
   EXPECT_THROW(MujocoCell(SimCellConfig::paper_cell(), bad), std::invalid_argument);
+  MujocoOptions bad_pad;
+  bad_pad.support_pad_impedance = 1.0;
+  try {
+    MujocoCell rejected(SimCellConfig::paper_cell(), bad_pad);
+    ADD_FAILURE() << "support_pad_impedance 1.0 was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("support_pad_impedance"), std::string::npos) << e.what();
+  }
   SimCellConfig off_tray = SimCellConfig::paper_cell();
   off_tray.initial_grasps[0].p_T = Vector2(-0.5, 0.0);
   EXPECT_THROW(MujocoCell{off_tray}, std::invalid_argument);
@@ -138,8 +149,11 @@ TEST(MujocoCell, TrayDoesNotCreepWhileHeld) {
 }
 
 // Drives `arm`'s TCP along a straight slide of its contact to `goal` in `duration` seconds,
-// through joint references from grasp IK, one per control step.
-void slide_arm(MujocoCell& sim, int arm, const Vector2& goal, double duration) {
+// through joint references from grasp IK at the tray pose `X_BT_seen` (default: the true one),
+// one per control step; `after_step` runs after each.
+void slide_arm(MujocoCell& sim, int arm, const Vector2& goal, double duration,
+               const std::function<void()>& after_step = {},
+               const RigidTransform* X_BT_seen = nullptr) {
   robot::Cell cell = sim.cell();
   const auto a = static_cast<planning::Arm>(arm);
   const planning::ContactWaypoint start = sim.truth().contacts[static_cast<std::size_t>(arm)];
@@ -151,13 +165,15 @@ void slide_arm(MujocoCell& sim, int arm, const Vector2& goal, double duration) {
     planning::ContactWaypoint w = start;
     w.p_T = (1.0 - s) * start.p_T + s * goal;
     const auto ik =
-        motion::solve_grasp_ik(sim.yumi(), a, w, sim.config().X_BT, sim.config().tray.thickness, q);
+        motion::solve_grasp_ik(sim.yumi(), a, w, X_BT_seen ? *X_BT_seen : sim.config().X_BT,
+                               sim.config().tray.thickness, q);
     ASSERT_EQ(ik.status, Status::kOk);
     q = ik.q;
     robot::JointCommand command;
     command.position = q;
     ASSERT_EQ(cell.arms[static_cast<std::size_t>(arm)]->write(command), robot::ReturnType::kOk);
     sim.advance_to(sim.now() + dt);
+    if (after_step) after_step();
   }
 }
 
@@ -191,6 +207,49 @@ TEST(MujocoCell, SlidingMovesTheContactWhileTheOtherGripperHolds) {
   EXPECT_LT((truth.contacts[1].p_T - goal).norm(), 0.002);
   EXPECT_LT(truth.grasp_slip[0], 0.001);
   EXPECT_LT(truth.max_grasp_slip, 0.001);
+}
+
+// (c2) The cause of the demo's torque_limit abort (docs/mujoco.md, "Supporting pad"): a slide
+// planned on a tray pose the camera saw slightly tilted. A pinched tray never leaves the pad it
+// rests on, and the wrist readings change as smoothly as the slow slide: it moves the contact
+// 0.04 mm per 4 ms control step, so the statics change by about |f| * 0.04 mm < 1e-3 N m per
+// step (the first step also jumps to the tilted path: 2 mrad * |tau| ~ 1e-3 N m). A change of
+// the raw MuJoCo torque above 0.02 N m in one step is a bounce, not a load.
+TEST(MujocoCell, SlidingOnATiltedPathKeepsTheTrayOnTheSupportingPads) {
+  SimCellConfig config = SimCellConfig::paper_cell();
+  config.force_noise = config.torque_noise = 0.0;
+  MujocoCell sim(config);
+  robot::Cell cell = sim.cell();
+  activate(cell);
+  const Vector2 goal = sim.truth().contacts[1].p_T + Vector2(-0.04, 0.02);
+  ASSERT_EQ(cell.grippers[1]->request_slide(5.0), robot::ReturnType::kOk);
+  sim.advance_to(sim.now() + sim.config().gripper_latency + 0.05);
+  // The tray as a camera might see it: tilted by 2 and 1 mrad about T's x and y axes.
+  RigidTransform X_BT_seen = config.X_BT;
+  X_BT_seen.linear() = config.X_BT.linear() * (Eigen::AngleAxisd(-0.002, Vector3::UnitX()) *
+                                               Eigen::AngleAxisd(0.001, Vector3::UnitY()))
+                                                  .toRotationMatrix();
+  std::array<Wrench, 2> last{sim.measured_wrench(0), sim.measured_wrench(1)};
+  std::array<double, 2> max_jump{0.0, 0.0};
+  slide_arm(
+      sim, 1, goal, 1.0,
+      [&] {
+        for (std::size_t i = 0; i < 2; ++i) {
+          const Wrench w = sim.measured_wrench(static_cast<int>(i));
+          max_jump[i] = std::max(max_jump[i], (w.torque() - last[i].torque()).norm());
+          last[i] = w;
+        }
+      },
+      &X_BT_seen);
+  ASSERT_FALSE(sim.truth().dropped) << sim.truth().failure;
+  std::printf(
+      "supporting pad without the tray in %ld / %ld physics steps; largest wrist torque change "
+      "in one control step %.4f / %.4f N m\n",
+      sim.support_losses(0), sim.support_losses(1), max_jump[0], max_jump[1]);
+  EXPECT_EQ(sim.support_losses(0), 0);
+  EXPECT_EQ(sim.support_losses(1), 0);
+  EXPECT_LT(max_jump[0], 0.02);
+  EXPECT_LT(max_jump[1], 0.02);
 }
 
 // (d) An object too heavy for the arms drops the tray: the failure names the overloaded arm and

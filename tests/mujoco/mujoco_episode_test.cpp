@@ -66,6 +66,53 @@ TEST(MujocoEpisode, BalancesTheMugOnThePaperTray) {
   EXPECT_EQ(ep.final_truth.collisions, 0);
 }
 
+// The built-in demo's first request (`wrench_balancing simulate --backend mujoco`; the scenario
+// below is the demo's without the apple): before the supporting pads were softened, the tray
+// bounced on the sliding gripper's lower pad 0.08 s into the first slide (2 physics steps without
+// contact) and the wrist torque rang up to 0.65 N m, so the safety monitor stopped the arms with
+// torque_limit while the contact forces carried 0.02 N m. Now the request runs to the end and the
+// true torque about the grasp line falls (truth: the scenario's masses and the measured contacts).
+TEST(MujocoEpisode, DemoFirstRequestRunsWithoutBouncingOnThePads) {
+  constexpr const char* kDemo = R"(
+tray: {size: [0.30, 0.20], thickness: 0.002, mass: 0.186}
+objects:
+  - {name: mug, mass: 0.150, height: 0.09, box: {centre: [0.06, 0.055], size: [0.08, 0.08]}}
+  - {name: box, mass: 0.060, height: 0.04, box: {centre: [-0.03, -0.06], size: [0.06, 0.04]}}
+balancing:
+  alpha: 10
+  beta: 100
+  gamma: 1000
+  d_min: 0.15
+  regions: {preset: sides, exclude_edges: [0]}
+grasps:
+  initial:
+    - {p: [-0.13, 0.0], theta_deg: 0}
+    - {p: [0.13, 0.0], theta_deg: 180}
+estimation: {observation_noise: 0.0001, process_noise: 0.00000001}
+simulation: {seed: 1, duration_s: 8, force_noise: 0.02, torque_noise: 0.002}
+)";
+  const scenario::Scenario s = scenario::load_scenario_string(kDemo, "<test>");
+  RunConfiguration r = configure(s);
+  mujoco::MujocoCell cell(r.cell);
+  pipeline::StandardPlanner planner(r.planner);
+  EpisodeOptions options;
+  options.duration = r.duration;
+  options.stop_when_done = true;
+  options.settle_after_done = 0.0;
+  const EpisodeResult ep = run_episode(cell, planner, r.balancer, options);
+  print_episode(ep);
+  std::printf("  supporting pads without the tray: %ld / %ld physics steps\n",
+              cell.support_losses(0), cell.support_losses(1));
+  ASSERT_FALSE(ep.dropped) << ep.final_truth.failure;
+  ASSERT_FALSE(ep.requests.empty());
+  EXPECT_EQ(ep.requests.front().report.outcome, pipeline::BalanceOutcome::kBalanced)
+      << ep.requests.front().report.reason;
+  EXPECT_EQ(cell.support_losses(0), 0);
+  EXPECT_EQ(cell.support_losses(1), 0);
+  EXPECT_LT(ep.final_truth.wrenches.tau_e.norm(), 0.25 * ep.initial_truth.wrenches.tau_e.norm());
+  EXPECT_EQ(ep.final_truth.collisions, 0);
+}
+
 // Welded grippers (MujocoOptions::welded_grippers) move with real velocities, so a sliding
 // finger's friction drags the tray: the holding grasp then carries a yaw torque, and the
 // Balancer's safety monitor stops a slide on the torque limit (docs/mujoco.md, "Limitations").

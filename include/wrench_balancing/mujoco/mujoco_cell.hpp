@@ -46,6 +46,12 @@ struct MujocoOptions {
   /// velocities, so sliding fingers drag the tray); false: it hangs rigidly from the mocap
   /// flange (kinematic: MuJoCo sees it at rest, moved from step to step).
   bool welded_grippers = false;
+  /// Impedance (MuJoCo solimp dmin) of the contacts between each gripper's supporting (lower,
+  /// rigid) pad and the tray, in (0, 0.99]; the other contacts use 0.95. With 0.95 that pad
+  /// sank 1-3 um into the tray at 5 N (20-27 um at 20 N), so a path 1-2 mrad off the tray's
+  /// plane made the tray bounce on it; 0.5 gives 0.36-0.39 mm at 20 N, like a rubber pad
+  /// (docs/mujoco.md, "Supporting pad").
+  double support_pad_impedance = 0.5;
   /// Friction/normal impedance ratio and noslip post-pass iterations (against creep).
   double impratio = 10.0;
   int noslip_iterations = 10;
@@ -98,6 +104,10 @@ class MujocoCell final : public backend::SimulatedCell {
   double tray_offset_from_tcp(int arm) const;
   /// Physics steps taken so far (settling included).
   long physics_steps() const noexcept;
+  /// Physics steps since t = 0 in which `arm`'s closed gripper had no contact between its
+  /// supporting (lower) pad and the tray: the tray bounced on it (docs/mujoco.md, "Supporting
+  /// pad"). 0 for an invalid arm.
+  long support_losses(int arm) const noexcept;
 
  private:
   struct Impl;
