@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <functional>
 
+#include <wrench_balancing/estimation/com_kalman_filter.hpp>
 #include <wrench_balancing/estimation/ft_preprocessing.hpp>
 #include <wrench_balancing/motion/sliding_motion.hpp>
 
@@ -133,6 +134,66 @@ TEST(MujocoCell, StaticHoldSensorsCarryTheWeightInEquilibrium) {
   // The contact forces the physics reports (truth) say the same as the sensors.
   const Vector3 f_truth = sim.truth().grasp_wrench[0].force() + sim.truth().grasp_wrench[1].force();
   EXPECT_LT((f_truth - weight_T).norm(), 0.03 * weight_T.norm());
+}
+
+// (a2) The COM estimator on MuJoCo's readings: a static hold of the tray with a mug and a box,
+// each control step's wrenches through the Balancer's preprocessing (sensor pose from forward
+// kinematics, tray pose from the noisy camera) into the Kalman filter with the equilibrium
+// measurement model. Truth: the scenario's masses and positions (tray centroid, objects' COMs).
+TEST(MujocoCell, ComEstimateFromMeasuredWrenchesMatchesTheMasses) {
+  SimCellConfig config = SimCellConfig::paper_cell();
+  config.objects.push_back(
+      model::PlacedObject::box("mug", Vector2(0.06, 0.055), 0.08, 0.08, 0.09, 0.150));
+  config.objects.push_back(
+      model::PlacedObject::box("box", Vector2(-0.03, -0.06), 0.06, 0.04, 0.04, 0.060));
+  MujocoCell sim(config);  // default sensor noise: 0.02 N, 0.001 N m; camera 0.5 mm, 2 mrad
+  robot::Cell cell = sim.cell();
+  activate(cell);
+  sim.advance_to(0.3);
+  estimation::ComKalmanFilterOptions fo;
+  fo.measurement_model = estimation::MeasurementModel::kEquilibrium;
+  fo.observation_covariance = 1e-4 * Matrix3::Identity();
+  fo.process_noise = 1e-8 * Matrix2::Identity();
+  estimation::ComKalmanFilter filter(fo);
+  const double dt = config.physics_dt;
+  for (int k = 0; k < 250; ++k) {  // 1 s
+    sim.advance_to(sim.now() + dt);
+    robot::TrayPoseSample camera;
+    ASSERT_EQ(cell.tray_pose->read(camera), robot::ReturnType::kOk);
+    const RigidTransform X_TB = camera.X_BT.inverse();
+    const auto q = sim.joint_positions();
+    estimation::ComMeasurement m;
+    for (std::size_t i = 0; i < 2; ++i) {
+      const auto arm = static_cast<planning::Arm>(i);
+      robot::WrenchSample raw;
+      ASSERT_EQ(cell.sensors[i]->read(raw), robot::ReturnType::kOk);
+      estimation::RawWrenchSample in;
+      in.F_So_S_raw = raw.F_S;
+      in.X_BS = sim.yumi().sensor_pose(motion::yumi_side(arm), q[i]);
+      in.X_BT = camera.X_BT;
+      const Vector3 p_TG = X_TB * sim.yumi().chain(arm).tip_pose(q[i]).translation();
+      in.p_TG = Vector3(p_TG.x(), p_TG.y(), 0.0);
+      const auto out = estimation::preprocess_wrench(in, config.tools[i]);
+      ASSERT_EQ(out.status, Status::kOk);
+      (i == 0 ? m.f1 : m.f2) = out.F_G_T.force();
+      (i == 0 ? m.tau1 : m.tau2) = out.F_G_T.torque();
+      (i == 0 ? m.p1 : m.p2) = in.p_TG;
+    }
+    filter.update(m, dt);
+  }
+  double mass = config.tray.mass;
+  Vector2 moment = config.tray.mass * config.tray.outline.centroid();
+  for (const auto& o : config.objects) {
+    mass += o.mass;
+    moment += o.mass * o.com;
+  }
+  const Vector2 p_com_true = moment / mass;
+  const Vector2 p_com = filter.in_plane_estimate();
+  std::printf("COM estimate (%.2f, %.2f) mm, from the masses (%.2f, %.2f) mm: error %.2f mm\n",
+              1e3 * p_com.x(), 1e3 * p_com.y(), 1e3 * p_com_true.x(), 1e3 * p_com_true.y(),
+              1e3 * (p_com - p_com_true).norm());
+  EXPECT_LT((p_com - p_com_true).norm(), 0.005);
+  EXPECT_FALSE(sim.truth().dropped) << sim.truth().failure;
 }
 
 // (b) Holding still for 2 s, the tray does not creep in the grasps.
