@@ -61,6 +61,7 @@ struct SimulateArguments {
   bool print_scenario = false;
   bool no_files = false;
   std::string backend = "mock";
+  std::string export_mjcf;
 };
 
 std::string fmt(double v, int precision = 3) {
@@ -86,6 +87,16 @@ void write_trace_csv(const std::string& path, const sim::EpisodeResult& ep) {
   }
 }
 
+// --export-mjcf: the MuJoCo backend's generated model, for people to look at.
+void write_mjcf(const std::string& path, sim::Backend backend, const backend::SimCellConfig& cell) {
+  if (backend != sim::Backend::kMujoco) {
+    throw UsageError("--export-mjcf needs --backend mujoco (the mock backend has no MJCF model)");
+  }
+  const std::string xml = sim::mujoco_mjcf(cell);
+  std::ofstream f(path);
+  if (!(f << xml) || !f.flush()) throw UsageError("--export-mjcf: cannot write '" + path + "'");
+}
+
 void run_simulate(const SimulateArguments& args) {
   if (args.print_scenario) {
     std::cout << kDefaultScenario;
@@ -105,6 +116,7 @@ void run_simulate(const SimulateArguments& args) {
   sim::EpisodeOptions options;
   options.duration = args.duration;
   const sim::RunConfiguration config = sim::configure(s);
+  if (!args.export_mjcf.empty()) write_mjcf(args.export_mjcf, *backend, config.cell);
   pipeline::StandardPlanner planner(config.planner);
   const sim::EpisodeResult ep = sim::run_episode(s, planner, options, *backend);
 
@@ -234,6 +246,8 @@ void setup_simulate(CLI::App& app) {
   app.add_option("--backend", args->backend,
                  "simulated cell: mock (quasi-static, default) or mujoco (physics)")
       ->capture_default_str();
+  app.add_option("--export-mjcf", args->export_mjcf,
+                 "write the MuJoCo model (MJCF) of the scenario to this file (--backend mujoco)");
   app.add_flag("--json", args->json, "print the summary as JSON");
   app.add_flag("--no-files", args->no_files, "write no trace or pictures");
   app.add_flag("--print-scenario", args->print_scenario, "print the built-in demo scenario");

@@ -183,4 +183,15 @@ std::unique_ptr<backend::SimulatedCell> make_cell(Backend backend,
   throw_invalid_argument("make_cell", "backend", static_cast<int>(backend), "unknown backend");
 }
 
+std::string mujoco_mjcf(const backend::SimCellConfig& config) {
+#if WRENCH_BALANCING_HAVE_MUJOCO
+  return mujoco::MujocoCell(config).mjcf();
+#else
+  (void)config;
+  throw_invalid_argument("mujoco_mjcf", "backend", "mujoco",
+                         "this build has no MuJoCo backend: install libmujoco-dev and "
+                         "libqhull-dev and configure with WRENCH_BALANCING_WITH_MUJOCO=ON");
+#endif
+}
+
 }  // namespace wrench_balancing::sim

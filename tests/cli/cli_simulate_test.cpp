@@ -61,6 +61,37 @@ TEST(CliSimulate, TheDefaultDemoBalancesAndNoticesTheApple) {
   EXPECT_LT(json["final_torque_error_nm"].get<double>(), 0.01);
 }
 
+// --export-mjcf writes the MuJoCo backend's model: well-formed XML with the free tray body and
+// the wrist sensors. Bad uses are refused with exit code 2 and a message naming the option.
+TEST(CliSimulate, ExportMjcfWritesTheMujocoModel) {
+  const std::string path = ::testing::TempDir() + "cli_export.xml";
+  std::remove(path.c_str());
+  const auto run = run_cli({"simulate", "--backend", "mujoco", "--export-mjcf", path, "--duration",
+                            "0.1", "--no-files", "--json"});
+  if (run.exit_code == 2 && run.err.find("no MuJoCo backend") != std::string::npos) {
+    GTEST_SKIP() << "this build has no MuJoCo backend";
+  }
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::string xml = read_file(path);
+  ASSERT_FALSE(xml.empty()) << path;
+  EXPECT_EQ(testing::xml_problem(xml), "");
+  EXPECT_EQ(xml.rfind("<mujoco model=", 0), 0u) << xml.substr(0, 80);
+  EXPECT_NE(xml.find("<body name=\"tray\""), std::string::npos);
+  EXPECT_NE(xml.find("<freejoint"), std::string::npos);
+  EXPECT_NE(xml.find("<force name=\"wrist_force_2\" site=\"wrist_sensor_2\"/>"), std::string::npos);
+  std::remove(path.c_str());
+
+  const auto mock = run_cli({"simulate", "--export-mjcf", path, "--no-files"});
+  EXPECT_EQ(mock.exit_code, 2);
+  EXPECT_NE(mock.err.find("--export-mjcf needs --backend mujoco"), std::string::npos) << mock.err;
+  const auto unwritable = run_cli({"simulate", "--backend", "mujoco", "--export-mjcf",
+                                   "/nonexistent-dir/cell.xml", "--no-files"});
+  EXPECT_EQ(unwritable.exit_code, 2);
+  EXPECT_NE(unwritable.err.find("--export-mjcf: cannot write '/nonexistent-dir/cell.xml'"),
+            std::string::npos)
+      << unwritable.err;
+}
+
 TEST(CliSimulate, ALoadTheArmsCannotCarryIsRefusedBeforeAnythingMoves) {
   // 1.2 kg on the tray: 13.6 N with the tray, more than 2 x (0.5 - 0.23) kg x g = 5.3 N.
   const std::string path = ::testing::TempDir() + "too_heavy.yaml";

@@ -4,4 +4,4 @@ if(NOT TARGET wrench_balancing_mujoco)
   return()
 endif()
 wrench_balancing_add_tests(mujoco AREAS mujoco
-                           LIBRARIES wrench_balancing::mujoco wrench_balancing::sim)
+                           LIBRARIES wrench_balancing::mujoco wrench_balancing::sim mujoco::mujoco)

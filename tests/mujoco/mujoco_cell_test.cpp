@@ -2,10 +2,13 @@
 // the wrench model (docs/mujoco.md, "Tests").
 #include <wrench_balancing/mujoco/mujoco_cell.hpp>
 
+#include <mujoco/mujoco.h>
+
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <cstdio>
+#include <fstream>
 #include <functional>
 
 #include <wrench_balancing/estimation/com_kalman_filter.hpp>
@@ -97,6 +100,33 @@ TEST(MujocoCell, ReportsItsBackendAndRejectsBadOptions) {
   SimCellConfig off_tray = SimCellConfig::paper_cell();
   off_tray.initial_grasps[0].p_T = Vector2(-0.5, 0.0);
   EXPECT_THROW(MujocoCell{off_tray}, std::invalid_argument);
+}
+
+// The generated MJCF (what `simulate --export-mjcf` writes) is a model MuJoCo loads from a file
+// on its own: same bodies, the tray free, the wrist sensors there.
+TEST(MujocoCell, GeneratedMjcfLoadsFromAFile) {
+  const MujocoCell sim(cell_with_mug());
+  const std::string path = ::testing::TempDir() + "wrench_balancing_cell_test.xml";
+  {
+    std::ofstream f(path);
+    f << sim.mjcf();
+  }
+  char error[1000] = "";
+  mjModel* m = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
+  ASSERT_NE(m, nullptr) << error;
+  const int tray = mj_name2id(m, mjOBJ_BODY, "tray");
+  ASSERT_GE(tray, 0);
+  EXPECT_EQ(m->jnt_type[m->body_jntadr[tray]], mjJNT_FREE);
+  EXPECT_GE(mj_name2id(m, mjOBJ_SENSOR, "wrist_force_1"), 0);
+  EXPECT_GE(mj_name2id(m, mjOBJ_SENSOR, "wrist_torque_2"), 0);
+  // The tray and the mug's slot: 0.186 + 0.150 kg.
+  double mass = 0.0;
+  for (int b = 1; b < m->nbody; ++b) {
+    if (b == tray || m->body_parentid[b] == tray) mass += m->body_mass[b];
+  }
+  EXPECT_NEAR(mass, 0.336, 1e-9);
+  mj_deleteModel(m);
+  std::remove(path.c_str());
 }
 
 // (a) Static hold: the compensated sensor forces carry the tray's and the mug's weight, and the

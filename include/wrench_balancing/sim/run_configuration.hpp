@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include <wrench_balancing/backend/simulated_cell.hpp>
@@ -59,5 +60,10 @@ model::ArmLoadLimits arm_load_limits(const scenario::Scenario& s);
 /// configuration or a backend this build does not have (the message says how to get it).
 std::unique_ptr<backend::SimulatedCell> make_cell(Backend backend,
                                                   const backend::SimCellConfig& config);
+
+/// The MJCF model text the MuJoCo backend builds for `config` (mujoco::MujocoCell::mjcf()), for
+/// people to look at. Throws std::invalid_argument when this build has no MuJoCo backend or the
+/// configuration is invalid.
+std::string mujoco_mjcf(const backend::SimCellConfig& config);
 
 }  // namespace wrench_balancing::sim
