@@ -166,6 +166,10 @@ void run_simulate(const SimulateArguments& args) {
     out["simulated_time_s"] = ep.simulated_time;
     out["wall_time_ms"] = ep.wall_time_ms;
     out["dropped"] = ep.dropped;
+    // Simulation truth at the end: the paper's eq. (7) at the cell's contacts, and slip.
+    out["final_true_force_error_n"] = ep.final_truth.wrenches.f_e.norm();
+    out["final_true_torque_error_nm"] = ep.final_truth.wrenches.tau_e.norm();
+    out["max_grasp_slip_m"] = ep.final_truth.max_grasp_slip;
     // Finger or gripper contacts with an object or the other gripper, as the cell measured them.
     out["collisions"] = ep.final_truth.collisions;
     if (ep.final_truth.collisions > 0) out["last_collision"] = ep.final_truth.last_collision;
