@@ -101,7 +101,7 @@ std::string build(const backend::SimCellConfig& config, const MujocoOptions& opt
       << "\" cone=\"elliptic\" impratio=\"" << options.impratio << "\" noslip_iterations=\""
       << options.noslip_iterations << "\" solver=\"Newton\""
       << " iterations=\"100\" tolerance=\"1e-10\"/>\n"
-      << "  <size nconmax=\"400\" njmax=\"3000\"/>\n"
+      << "  <size nconmax=\"200\" njmax=\"800\"/>\n"
       << "  <default>\n"
       << "    <geom solref=\"" << options.contact_time_constant
       << " 1\" solimp=\"0.95 0.99 0.001\" friction=\"" << options.pad_friction << ' '
