@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <string>
 
 #if WRENCH_BALANCING_HAVE_MUJOCO
@@ -58,15 +59,17 @@ void MujocoDemoEpisode(benchmark::State& state) {
   const scenario::Scenario s = scenario::load_scenario_string(kDemo, "<demo>");
   const sim::RunConfiguration r = sim::configure(s);
   pipeline::StandardPlanner planner(r.planner);  // the DMG is built once, outside the timing
-  double simulated = 0.0, wall = 0.0, tick = 0.0, advance = 0.0, build = 0.0, plan_ms = 0.0;
-  int requests = 0;
+  double simulated = 0.0, wall = 0.0, cpu = 0.0, tick = 0.0, advance = 0.0, build = 0.0;
+  double plan_ms = 0.0, requests = 0.0;
   for (auto _ : state) {
     const auto t0 = Clock::now();
+    const std::clock_t c0 = std::clock();
     mujoco::MujocoCell cell(r.cell);  // MJCF, load, IK, 0.6 s of settling
     const auto t1 = Clock::now();
     pipeline::Balancer balancer(cell.cell(), planner, r.balancer);
     balancer.start();
     balancer.request_balance();
+    int seen = 0;
     while (cell.now() < r.duration - 1e-9 && !cell.truth().dropped) {
       const auto a = Clock::now();
       balancer.tick();
@@ -75,18 +78,21 @@ void MujocoDemoEpisode(benchmark::State& state) {
       const auto c = Clock::now();
       tick += seconds(b - a);
       advance += seconds(c - b);
-      if (balancer.completed_requests() > requests) {
-        requests = balancer.completed_requests();
+      if (balancer.completed_requests() > seen) {
+        seen = balancer.completed_requests();
         plan_ms += balancer.report().plan_time_ms;
       }
     }
     const auto t2 = Clock::now();
+    cpu += static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
     build += seconds(t1 - t0);
     wall += seconds(t2 - t0);
     simulated += cell.now();
+    requests += seen;
   }
   const auto n = static_cast<double>(state.iterations());
   state.counters["real_time_factor"] = simulated / wall;
+  state.counters["real_time_factor_cpu"] = simulated / cpu;
   state.counters["real_time_factor_without_build"] = simulated / (wall - build);
   state.counters["build_s"] = build / n;
   state.counters["balancer_ticks_s"] = tick / n;
