@@ -2,11 +2,16 @@
 // the wrench model (docs/mujoco.md, "Tests").
 #include <wrench_balancing/mujoco/mujoco_cell.hpp>
 
+#include <mujoco/mujoco.h>
+
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <cstdio>
+#include <fstream>
+#include <functional>
 
+#include <wrench_balancing/estimation/com_kalman_filter.hpp>
 #include <wrench_balancing/estimation/ft_preprocessing.hpp>
 #include <wrench_balancing/motion/sliding_motion.hpp>
 
@@ -76,15 +81,52 @@ TEST(MujocoCell, ReportsItsBackendAndRejectsBadOptions) {
   EXPECT_FALSE(sim.truth().dropped) << sim.truth().failure;
   std::printf("tray mid-plane from the TCPs after settling: %.2f / %.2f um\n",
               1e6 * sim.tray_offset_from_tcp(0), 1e6 * sim.tray_offset_from_tcp(1));
-  EXPECT_LT(std::abs(sim.tray_offset_from_tcp(0)), 2e-5);
-  EXPECT_LT(std::abs(sim.tray_offset_from_tcp(1)), 2e-5);
+  // The settling servo leaves about 32 um with the soft supporting pads (0.1 N through the
+  // 3000 N/m mount), against a sag of 1.7 mm it started from.
+  EXPECT_LT(std::abs(sim.tray_offset_from_tcp(0)), 5e-5);
+  EXPECT_LT(std::abs(sim.tray_offset_from_tcp(1)), 5e-5);
   EXPECT_NE(sim.mjcf().find("<force name=\"wrist_force_1\""), std::string::npos);
   MujocoOptions bad;
   bad.contact_time_constant = bad.timestep;
   EXPECT_THROW(MujocoCell(SimCellConfig::paper_cell(), bad), std::invalid_argument);
+  MujocoOptions bad_pad;
+  bad_pad.support_pad_impedance = 1.0;
+  try {
+    MujocoCell rejected(SimCellConfig::paper_cell(), bad_pad);
+    ADD_FAILURE() << "support_pad_impedance 1.0 was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("support_pad_impedance"), std::string::npos) << e.what();
+  }
   SimCellConfig off_tray = SimCellConfig::paper_cell();
   off_tray.initial_grasps[0].p_T = Vector2(-0.5, 0.0);
   EXPECT_THROW(MujocoCell{off_tray}, std::invalid_argument);
+}
+
+// The generated MJCF (what `simulate --export-mjcf` writes) is a model MuJoCo loads from a file
+// on its own: same bodies, the tray free, the wrist sensors there.
+TEST(MujocoCell, GeneratedMjcfLoadsFromAFile) {
+  const MujocoCell sim(cell_with_mug());
+  const std::string path = ::testing::TempDir() + "wrench_balancing_cell_test.xml";
+  {
+    std::ofstream f(path);
+    f << sim.mjcf();
+  }
+  char error[1000] = "";
+  mjModel* m = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
+  ASSERT_NE(m, nullptr) << error;
+  const int tray = mj_name2id(m, mjOBJ_BODY, "tray");
+  ASSERT_GE(tray, 0);
+  EXPECT_EQ(m->jnt_type[m->body_jntadr[tray]], mjJNT_FREE);
+  EXPECT_GE(mj_name2id(m, mjOBJ_SENSOR, "wrist_force_1"), 0);
+  EXPECT_GE(mj_name2id(m, mjOBJ_SENSOR, "wrist_torque_2"), 0);
+  // The tray and the mug's slot: 0.186 + 0.150 kg.
+  double mass = 0.0;
+  for (int b = 1; b < m->nbody; ++b) {
+    if (b == tray || m->body_parentid[b] == tray) mass += m->body_mass[b];
+  }
+  EXPECT_NEAR(mass, 0.336, 1e-9);
+  mj_deleteModel(m);
+  std::remove(path.c_str());
 }
 
 // (a) Static hold: the compensated sensor forces carry the tray's and the mug's weight, and the
@@ -124,6 +166,66 @@ TEST(MujocoCell, StaticHoldSensorsCarryTheWeightInEquilibrium) {
   EXPECT_LT((f_truth - weight_T).norm(), 0.03 * weight_T.norm());
 }
 
+// (a2) The COM estimator on MuJoCo's readings: a static hold of the tray with a mug and a box,
+// each control step's wrenches through the Balancer's preprocessing (sensor pose from forward
+// kinematics, tray pose from the noisy camera) into the Kalman filter with the equilibrium
+// measurement model. Truth: the scenario's masses and positions (tray centroid, objects' COMs).
+TEST(MujocoCell, ComEstimateFromMeasuredWrenchesMatchesTheMasses) {
+  SimCellConfig config = SimCellConfig::paper_cell();
+  config.objects.push_back(
+      model::PlacedObject::box("mug", Vector2(0.06, 0.055), 0.08, 0.08, 0.09, 0.150));
+  config.objects.push_back(
+      model::PlacedObject::box("box", Vector2(-0.03, -0.06), 0.06, 0.04, 0.04, 0.060));
+  MujocoCell sim(config);  // default sensor noise: 0.02 N, 0.001 N m; camera 0.5 mm, 2 mrad
+  robot::Cell cell = sim.cell();
+  activate(cell);
+  sim.advance_to(0.3);
+  estimation::ComKalmanFilterOptions fo;
+  fo.measurement_model = estimation::MeasurementModel::kEquilibrium;
+  fo.observation_covariance = 1e-4 * Matrix3::Identity();
+  fo.process_noise = 1e-8 * Matrix2::Identity();
+  estimation::ComKalmanFilter filter(fo);
+  const double dt = config.physics_dt;
+  for (int k = 0; k < 250; ++k) {  // 1 s
+    sim.advance_to(sim.now() + dt);
+    robot::TrayPoseSample camera;
+    ASSERT_EQ(cell.tray_pose->read(camera), robot::ReturnType::kOk);
+    const RigidTransform X_TB = camera.X_BT.inverse();
+    const auto q = sim.joint_positions();
+    estimation::ComMeasurement m;
+    for (std::size_t i = 0; i < 2; ++i) {
+      const auto arm = static_cast<planning::Arm>(i);
+      robot::WrenchSample raw;
+      ASSERT_EQ(cell.sensors[i]->read(raw), robot::ReturnType::kOk);
+      estimation::RawWrenchSample in;
+      in.F_So_S_raw = raw.F_S;
+      in.X_BS = sim.yumi().sensor_pose(motion::yumi_side(arm), q[i]);
+      in.X_BT = camera.X_BT;
+      const Vector3 p_TG = X_TB * sim.yumi().chain(arm).tip_pose(q[i]).translation();
+      in.p_TG = Vector3(p_TG.x(), p_TG.y(), 0.0);
+      const auto out = estimation::preprocess_wrench(in, config.tools[i]);
+      ASSERT_EQ(out.status, Status::kOk);
+      (i == 0 ? m.f1 : m.f2) = out.F_G_T.force();
+      (i == 0 ? m.tau1 : m.tau2) = out.F_G_T.torque();
+      (i == 0 ? m.p1 : m.p2) = in.p_TG;
+    }
+    filter.update(m, dt);
+  }
+  double mass = config.tray.mass;
+  Vector2 moment = config.tray.mass * config.tray.outline.centroid();
+  for (const auto& o : config.objects) {
+    mass += o.mass;
+    moment += o.mass * o.com;
+  }
+  const Vector2 p_com_true = moment / mass;
+  const Vector2 p_com = filter.in_plane_estimate();
+  std::printf("COM estimate (%.2f, %.2f) mm, from the masses (%.2f, %.2f) mm: error %.2f mm\n",
+              1e3 * p_com.x(), 1e3 * p_com.y(), 1e3 * p_com_true.x(), 1e3 * p_com_true.y(),
+              1e3 * (p_com - p_com_true).norm());
+  EXPECT_LT((p_com - p_com_true).norm(), 0.005);
+  EXPECT_FALSE(sim.truth().dropped) << sim.truth().failure;
+}
+
 // (b) Holding still for 2 s, the tray does not creep in the grasps.
 TEST(MujocoCell, TrayDoesNotCreepWhileHeld) {
   MujocoCell sim(cell_with_mug());
@@ -138,8 +240,11 @@ TEST(MujocoCell, TrayDoesNotCreepWhileHeld) {
 }
 
 // Drives `arm`'s TCP along a straight slide of its contact to `goal` in `duration` seconds,
-// through joint references from grasp IK, one per control step.
-void slide_arm(MujocoCell& sim, int arm, const Vector2& goal, double duration) {
+// through joint references from grasp IK at the tray pose `X_BT_seen` (default: the true one),
+// one per control step; `after_step` runs after each.
+void slide_arm(MujocoCell& sim, int arm, const Vector2& goal, double duration,
+               const std::function<void()>& after_step = {},
+               const RigidTransform* X_BT_seen = nullptr) {
   robot::Cell cell = sim.cell();
   const auto a = static_cast<planning::Arm>(arm);
   const planning::ContactWaypoint start = sim.truth().contacts[static_cast<std::size_t>(arm)];
@@ -151,13 +256,15 @@ void slide_arm(MujocoCell& sim, int arm, const Vector2& goal, double duration) {
     planning::ContactWaypoint w = start;
     w.p_T = (1.0 - s) * start.p_T + s * goal;
     const auto ik =
-        motion::solve_grasp_ik(sim.yumi(), a, w, sim.config().X_BT, sim.config().tray.thickness, q);
+        motion::solve_grasp_ik(sim.yumi(), a, w, X_BT_seen ? *X_BT_seen : sim.config().X_BT,
+                               sim.config().tray.thickness, q);
     ASSERT_EQ(ik.status, Status::kOk);
     q = ik.q;
     robot::JointCommand command;
     command.position = q;
     ASSERT_EQ(cell.arms[static_cast<std::size_t>(arm)]->write(command), robot::ReturnType::kOk);
     sim.advance_to(sim.now() + dt);
+    if (after_step) after_step();
   }
 }
 
@@ -191,6 +298,49 @@ TEST(MujocoCell, SlidingMovesTheContactWhileTheOtherGripperHolds) {
   EXPECT_LT((truth.contacts[1].p_T - goal).norm(), 0.002);
   EXPECT_LT(truth.grasp_slip[0], 0.001);
   EXPECT_LT(truth.max_grasp_slip, 0.001);
+}
+
+// (c2) The cause of the demo's torque_limit abort (docs/mujoco.md, "Supporting pad"): a slide
+// planned on a tray pose the camera saw slightly tilted. A pinched tray never leaves the pad it
+// rests on, and the wrist readings change as smoothly as the slow slide: it moves the contact
+// 0.04 mm per 4 ms control step, so the statics change by about |f| * 0.04 mm < 1e-3 N m per
+// step (the first step also jumps to the tilted path: 2 mrad * |tau| ~ 1e-3 N m). A change of
+// the raw MuJoCo torque above 0.02 N m in one step is a bounce, not a load.
+TEST(MujocoCell, SlidingOnATiltedPathKeepsTheTrayOnTheSupportingPads) {
+  SimCellConfig config = SimCellConfig::paper_cell();
+  config.force_noise = config.torque_noise = 0.0;
+  MujocoCell sim(config);
+  robot::Cell cell = sim.cell();
+  activate(cell);
+  const Vector2 goal = sim.truth().contacts[1].p_T + Vector2(-0.04, 0.02);
+  ASSERT_EQ(cell.grippers[1]->request_slide(5.0), robot::ReturnType::kOk);
+  sim.advance_to(sim.now() + sim.config().gripper_latency + 0.05);
+  // The tray as a camera might see it: tilted by 2 and 1 mrad about T's x and y axes.
+  RigidTransform X_BT_seen = config.X_BT;
+  X_BT_seen.linear() = config.X_BT.linear() * (Eigen::AngleAxisd(-0.002, Vector3::UnitX()) *
+                                               Eigen::AngleAxisd(0.001, Vector3::UnitY()))
+                                                  .toRotationMatrix();
+  std::array<Wrench, 2> last{sim.measured_wrench(0), sim.measured_wrench(1)};
+  std::array<double, 2> max_jump{0.0, 0.0};
+  slide_arm(
+      sim, 1, goal, 1.0,
+      [&] {
+        for (std::size_t i = 0; i < 2; ++i) {
+          const Wrench w = sim.measured_wrench(static_cast<int>(i));
+          max_jump[i] = std::max(max_jump[i], (w.torque() - last[i].torque()).norm());
+          last[i] = w;
+        }
+      },
+      &X_BT_seen);
+  ASSERT_FALSE(sim.truth().dropped) << sim.truth().failure;
+  std::printf(
+      "supporting pad without the tray in %ld / %ld physics steps; largest wrist torque change "
+      "in one control step %.4f / %.4f N m\n",
+      sim.support_losses(0), sim.support_losses(1), max_jump[0], max_jump[1]);
+  EXPECT_EQ(sim.support_losses(0), 0);
+  EXPECT_EQ(sim.support_losses(1), 0);
+  EXPECT_LT(max_jump[0], 0.02);
+  EXPECT_LT(max_jump[1], 0.02);
 }
 
 // (d) An object too heavy for the arms drops the tray: the failure names the overloaded arm and
