@@ -247,6 +247,7 @@ std::unique_ptr<BalancePlan> StandardPlanner::plan(const PlanRequest& request) {
   in_hand.f_com = request.f_com;
   std::vector<const motion::ArmMotionResult*> order;
   for (int attempt = 0;; ++attempt) {
+    for (motion::ArmMotionResult& m : plan->motions) m = motion::ArmMotionResult{};
     t0 = Clock::now();
     last_in_hand_ = planning::find_in_hand_paths(dmg_, in_hand, config_.in_hand, workspace_);
     plan->dmg_ms += ms_since(t0);
@@ -298,25 +299,38 @@ std::unique_ptr<BalancePlan> StandardPlanner::plan(const PlanRequest& request) {
     plan->motion_ms += ms_since(t0);
     // Each arm's motion is planned even when the other's failed (they are independent: the
     // other arm holds), so that a report can say which arms can move.
-    int refused = -1;  // an arm whose path the IK refused part-way, to retry without
+    // An arm whose path the IK refused part-way, or whose timing broke a joint limit (then at
+    // the step with the largest joint change, the likely culprit), to retry without its nodes
+    // near `refused_at`.
+    int refused = -1;
+    Vector2 refused_at = Vector2::Zero();
     bool all_ok = true;
     for (int n = 0; n < 2; ++n) {
       const int arm = plan->order[k(n)];
       const motion::ArmMotionResult& m = plan->motions[k(arm)];
       if (m.status == Status::kOk) continue;
       all_ok = false;
+      if (refused >= 0 || reach_[k(arm)] == nullptr) continue;
       const bool part_way = m.ik_failure == motion::PathIkFailure::kUnreachable ||
                             m.ik_failure == motion::PathIkFailure::kJump;
-      if (refused < 0 && part_way && reach_[k(arm)] != nullptr &&
-          m.failed_contact < m.contacts.size()) {
+      if (part_way && m.failed_contact < m.contacts.size()) {
         refused = arm;
+        refused_at = m.contacts[m.failed_contact].p_T;
+      } else if (m.status == Status::kLimitViolation && m.waypoints.size() == m.contacts.size() &&
+                 m.waypoints.size() >= 2) {
+        std::size_t worst = 1;
+        for (std::size_t w = 2; w < m.waypoints.size(); ++w) {
+          if (motion::max_joint_difference(m.waypoints[w], m.waypoints[w - 1]) >
+              motion::max_joint_difference(m.waypoints[worst], m.waypoints[worst - 1])) {
+            worst = w;
+          }
+        }
+        refused = arm;
+        refused_at = m.contacts[worst].p_T;
       }
     }
     if (all_ok) break;
-    if (refused < 0 || attempt >= config_.reach_retries ||
-        !forbid_near(
-            refused,
-            plan->motions[k(refused)].contacts[plan->motions[k(refused)].failed_contact].p_T)) {
+    if (refused < 0 || attempt >= config_.reach_retries || !forbid_near(refused, refused_at)) {
       for (int n = 0; n < 2; ++n) {
         const int arm = plan->order[k(n)];
         const motion::ArmMotionResult& m = plan->motions[k(arm)];
