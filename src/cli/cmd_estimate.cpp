@@ -1,15 +1,11 @@
 // `wrench_balancing estimate --samples FILE.csv`: runs the COM Kalman filter (eq. 12-14) with
 // change detection over a CSV file of grasp wrenches in the tray frame and prints the estimate as
-// JSON. The CSV format is documented in docs/estimation.md ("CSV input").
+// JSON. The CSV format is documented in docs/estimation.md ("CSV input"); its reader is
+// samples_csv.hpp.
 
 #include <algorithm>
-#include <array>
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <iostream>
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,6 +14,7 @@
 
 #include "command_registry.hpp"
 #include "json_util.hpp"
+#include "samples_csv.hpp"
 
 namespace wrench_balancing::cli {
 namespace {
@@ -26,11 +23,6 @@ using estimation::ComEstimator;
 using estimation::ComEstimatorOptions;
 using estimation::ComMeasurement;
 using estimation::ComUpdateStatus;
-
-// The columns of a preprocessed sample (tray frame T, SI units), in the order they are read.
-const std::array<const char*, 19> kColumns{"t",   "f1x", "f1y", "f1z",   "tau1x", "tau1y", "tau1z",
-                                           "f2x", "f2y", "f2z", "tau2x", "tau2y", "tau2z", "p1x",
-                                           "p1y", "p1z", "p2x", "p2y",   "p2z"};
 
 struct EstimateArguments {
   std::string samples;
@@ -46,122 +38,6 @@ struct EstimateArguments {
   std::size_t min_reference_samples = estimation::ChangeDetectorOptions{}.min_reference_samples;
   double false_alarm_probability = estimation::ChangeDetectorOptions{}.false_alarm_probability;
   double weight_noise = estimation::ChangeDetectorOptions{}.weight_noise_std;
-};
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> fields;
-  std::string field;
-  for (char c : line) {
-    if (c == ',') {
-      fields.push_back(field);
-      field.clear();
-    } else if (c != '\r') {
-      field += c;
-    }
-  }
-  fields.push_back(field);
-  for (auto& f : fields) {  // trim spaces
-    const auto b = f.find_first_not_of(" \t");
-    const auto e = f.find_last_not_of(" \t");
-    f = b == std::string::npos ? std::string() : f.substr(b, e - b + 1);
-  }
-  return fields;
-}
-
-/// A strict CSV reader: one header row naming exactly the 19 columns (any order), then one
-/// sample per row; blank lines and lines starting with '#' are skipped. Errors name the file,
-/// line and column.
-class SampleReader {
- public:
-  explicit SampleReader(const std::string& path) : path_(path), in_(path) {
-    if (!in_) throw UsageError("--samples " + path + ": cannot open the file");
-    std::string line;
-    while (next_line(line)) {
-      const std::vector<std::string> names = split(line);
-      std::map<std::string, std::size_t> seen;
-      for (std::size_t i = 0; i < names.size(); ++i) {
-        if (seen.count(names[i])) {
-          throw error(i, "duplicate column '" + names[i] + "'");
-        }
-        seen[names[i]] = i;
-      }
-      for (std::size_t k = 0; k < kColumns.size(); ++k) {
-        const auto it = seen.find(kColumns[k]);
-        if (it == seen.end()) {
-          throw UsageError(path_ + ":" + std::to_string(line_number_) + ": the header has no '" +
-                           kColumns[k] + "' column (expected " + expected_header() + ")");
-        }
-        index_[k] = it->second;
-        seen.erase(it);
-      }
-      if (!seen.empty()) {
-        throw error(seen.begin()->second, "unknown column '" + seen.begin()->first +
-                                              "' (expected " + expected_header() + ")");
-      }
-      width_ = names.size();
-      return;
-    }
-    throw UsageError(path_ + ": the file is empty (expected a header " + expected_header() + ")");
-  }
-
-  /// Reads the next sample; false at the end of the file.
-  bool next(double& t, ComMeasurement& m) {
-    std::string line;
-    if (!next_line(line)) return false;
-    const std::vector<std::string> fields = split(line);
-    if (fields.size() != width_) {
-      throw UsageError(path_ + ":" + std::to_string(line_number_) + ": " +
-                       std::to_string(fields.size()) + " fields, the header has " +
-                       std::to_string(width_));
-    }
-    std::array<double, 19> v{};
-    for (std::size_t k = 0; k < kColumns.size(); ++k) {
-      const std::string& text = fields[index_[k]];
-      char* end = nullptr;
-      errno = 0;
-      v[k] = std::strtod(text.c_str(), &end);
-      if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE) {
-        throw error(index_[k], "'" + text + "' is not a number (column '" + kColumns[k] + "')");
-      }
-    }
-    t = v[0];
-    if (!std::isfinite(t)) throw error(index_[0], "the time t must be finite");
-    m.f1 = Vector3(v[1], v[2], v[3]);
-    m.tau1 = Vector3(v[4], v[5], v[6]);
-    m.f2 = Vector3(v[7], v[8], v[9]);
-    m.tau2 = Vector3(v[10], v[11], v[12]);
-    m.p1 = Vector3(v[13], v[14], v[15]);
-    m.p2 = Vector3(v[16], v[17], v[18]);
-    return true;
-  }
-
-  std::size_t line_number() const { return line_number_; }
-
- private:
-  static std::string expected_header() {
-    std::string h;
-    for (const char* c : kColumns) h += (h.empty() ? "" : ",") + std::string(c);
-    return h;
-  }
-  UsageError error(std::size_t column, const std::string& what) const {
-    return UsageError(path_ + ":" + std::to_string(line_number_) + ": column " +
-                      std::to_string(column + 1) + ": " + what);
-  }
-  bool next_line(std::string& line) {
-    while (std::getline(in_, line)) {
-      ++line_number_;
-      const auto b = line.find_first_not_of(" \t\r");
-      if (b == std::string::npos || line[b] == '#') continue;
-      return true;
-    }
-    return false;
-  }
-
-  std::string path_;
-  std::ifstream in_;
-  std::size_t line_number_ = 0;
-  std::size_t width_ = 0;
-  std::array<std::size_t, 19> index_{};
 };
 
 template <typename Derived>
@@ -202,7 +78,9 @@ void run_estimate(const EstimateArguments& args) {
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
-  SampleReader reader(args.samples);
+  std::ifstream in(args.samples);
+  if (!in) throw UsageError("--samples " + args.samples + ": cannot open the file");
+  SampleReader reader(in, args.samples);
   double t = 0.0;
   ComMeasurement m;
   std::size_t samples = 0;

@@ -3,19 +3,14 @@
 // subcommand touches no shared file.
 
 #include <functional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
-namespace wrench_balancing::cli {
+#include "usage_error.hpp"
 
-/// Bad input on the command line or in a file the user named: exit code 2, message on stderr.
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+namespace wrench_balancing::cli {
 
 struct Command {
   std::string name;
