@@ -140,11 +140,11 @@ struct OptoForceSensor::Impl {
         // Matched by address only: the DAQ's source port is not documented in the facts.
         if (from.sin_addr.s_addr != sensor.sin_addr.s_addr) {
           ++status.packets_invalid;  // not from our sensor
-        } else if (size > sizeof(in) || size == 0 || size % kOptoForceRecordBytes != 0) {
+        } else if (size > sizeof(in) || optoforce_record_count(size) == 0) {
           ++status.packets_invalid;
         } else {
-          for (std::size_t offset = 0; offset < size; offset += kOptoForceRecordBytes) {
-            accept_locked(decode_optoforce_record(in + offset), now);
+          for (std::size_t i = 0; i < optoforce_record_count(size); ++i) {
+            accept_locked(decode_optoforce_record(in + i * kOptoForceRecordBytes), now);
           }
         }
       } else if (n < 0) {

@@ -49,6 +49,16 @@ TEST(OptoForceSensor, DecodesBigEndianRecordByHand) {
             (std::array<std::int32_t, 6>{123456, -5000, INT32_MIN, 100000, -1, INT32_MAX}));
 }
 
+TEST(OptoForceSensor, DatagramsOfWholeRecordsOnlyAreAccepted) {
+  EXPECT_EQ(optoforce_record_count(0), 0u);  // empty
+  EXPECT_EQ(optoforce_record_count(1), 0u);
+  EXPECT_EQ(optoforce_record_count(35), 0u);
+  EXPECT_EQ(optoforce_record_count(36), 1u);
+  EXPECT_EQ(optoforce_record_count(37), 0u);
+  EXPECT_EQ(optoforce_record_count(54), 0u);  // one and a half
+  EXPECT_EQ(optoforce_record_count(108), 3u);
+}
+
 TEST(OptoForceSensor, StreamsScaledWrenchAfterStart) {
   test::FakeOptoForce daq;
   // Fx 123456 counts = 12.3456 N, Fy -5000 = -0.5 N, Fz 98100 = 9.81 N at 10000 counts/N;

@@ -49,6 +49,11 @@ std::array<std::uint8_t, kOptoForceCommandBytes> encode_optoforce_command(
     OptoForceCommand command, std::uint32_t data) noexcept;
 /// Decodes one 36-byte big-endian record.
 OptoForceRecord decode_optoforce_record(const std::uint8_t* bytes) noexcept;
+/// Number of records in a received datagram of `size` bytes: size / kOptoForceRecordBytes when
+/// that is a whole, non-zero number; 0 (an invalid datagram) otherwise.
+constexpr std::size_t optoforce_record_count(std::size_t size) noexcept {
+  return size % kOptoForceRecordBytes == 0 ? size / kOptoForceRecordBytes : 0;
+}
 
 struct OptoForceConfig {
   std::string name = "right F/T sensor";
