@@ -660,6 +660,30 @@ void check_duplicate_keys(const Reader& r, const YAML::Node& node, const std::st
   }
 }
 
+// Builds Problem 1 once, so that what no single section can check (the edge_band preset on a
+// non-convex outline, a region the tray cannot hold, a load that makes no problem) is an error of
+// the file, reported at load time with its key, rather than an exception of a later
+// balancing_problem() or grasp_regions().
+void check_balancing_problem(const Reader& r, const YAML::Node& root, const Scenario& s) {
+  // Nodes are only copied here, never assigned: a YAML::Node assignment rewrites the document.
+  const YAML::Node balancing = root["balancing"];
+  const YAML::Node at_balancing = balancing ? balancing : root;
+  const bool has_regions = balancing && balancing.IsMap() && balancing["regions"];
+  const YAML::Node at_regions = has_regions ? balancing["regions"] : at_balancing;
+  try {
+    static_cast<void>(s.grasp_regions());
+  } catch (const std::invalid_argument& e) {
+    r.fail(at_regions, "balancing.regions",
+           std::string("these regions cannot be built for this tray: ") + e.what());
+  }
+  try {
+    s.balancing_problem().validate();
+  } catch (const std::invalid_argument& e) {
+    r.fail(at_balancing, "balancing",
+           std::string("the scenario gives no valid balancing problem: ") + e.what());
+  }
+}
+
 Scenario parse_root(const YAML::Node& root, const std::string& source) {
   const Reader r(source);
   Scenario s;
@@ -685,6 +709,7 @@ Scenario parse_root(const YAML::Node& root, const std::string& source) {
     }
     sec.parse(r, node, std::string(sec.key), s);
   }
+  check_balancing_problem(r, root, s);
   return s;
 }
 

@@ -174,6 +174,24 @@ TEST(Scenario, WrongTypesAndValuesNameThePathAndLine) {
   }
 }
 
+// Found by fuzzing (tests/fuzz/corpus/scenario/outline_objects_events.yaml): the file loaded,
+// and only balancing_problem() threw, with no key or line.
+TEST(Scenario, RegionsTheTrayCannotHaveAreALoadError) {
+  const ScenarioError e = error_of(
+      "tray:\n  outline: [[-0.15, -0.1], [0.15, -0.1], [0.15, 0.0], [0.0, 0.0], [0.0, 0.1],"
+      " [-0.15, 0.1]]\nbalancing:\n  regions: {preset: edge_band}\n");
+  EXPECT_EQ(e.key_path(), "balancing.regions");
+  EXPECT_EQ(e.line(), 4);
+  EXPECT_NE(std::string(e.what()).find("test.yaml"), std::string::npos) << e.what();
+  EXPECT_NE(std::string(e.what()).find("cannot be built for this tray"), std::string::npos)
+      << e.what();
+  EXPECT_NE(std::string(e.what()).find("non-convex"), std::string::npos) << e.what();
+  // The band preset on a convex outline is fine.
+  EXPECT_NO_THROW(load_scenario_string(
+      "tray:\n  outline: [[-0.15, -0.1], [0.15, -0.1], [0.17, 0.0], [0.15, 0.1], [-0.15, 0.1],"
+      " [-0.17, 0.0]]\nbalancing:\n  regions: {preset: edge_band}\n"));
+}
+
 TEST(Scenario, SyntaxErrorsAndMissingFilesAreReported) {
   const ScenarioError e = error_of("tray: {size: [0.3, 0.2}\n");
   EXPECT_GT(e.line(), 0);
