@@ -16,6 +16,8 @@ option(WRENCH_BALANCING_BUILD_BENCHMARKS "Build the Google Benchmark targets (no
 option(WRENCH_BALANCING_INSTALL "Generate the install rules" ${PROJECT_IS_TOP_LEVEL})
 option(WRENCH_BALANCING_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(WRENCH_BALANCING_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(WRENCH_BALANCING_FUZZ
+       "Build the libFuzzer harnesses of tests/fuzz (clang; every target instrumented for them)" OFF)
 # Optional components: AUTO builds one when its dependencies are found (a STATUS line says what
 # is missing otherwise), ON fails when they are missing, OFF never builds it.
 set(WRENCH_BALANCING_WITH_YUMI AUTO CACHE STRING
@@ -163,6 +165,12 @@ endif()
 
 if(WRENCH_BALANCING_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+
+# The fuzz harnesses: replayed over their corpora by ctest, or built for libFuzzer
+# (docs/fuzzing.md). They need no GoogleTest.
+if(WRENCH_BALANCING_BUILD_TESTS OR WRENCH_BALANCING_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(WRENCH_BALANCING_BUILD_BENCHMARKS)

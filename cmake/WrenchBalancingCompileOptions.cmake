@@ -25,7 +25,18 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   if(WRENCH_BALANCING_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     target_compile_options(wrench_balancing_warnings INTERFACE -Wno-error=maybe-uninitialized)
   endif()
-  if(WRENCH_BALANCING_SANITIZE)
+  if(WRENCH_BALANCING_FUZZ)
+    # libFuzzer's coverage instrumentation everywhere, its main only in the fuzz_* harnesses
+    # (tests/fuzz/CMakeLists.txt links those with -fsanitize=fuzzer).
+    if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+      message(FATAL_ERROR "WRENCH_BALANCING_FUZZ needs clang (libFuzzer); this is "
+                          "${CMAKE_CXX_COMPILER_ID}. Use the fuzz preset.")
+    endif()
+    target_compile_options(wrench_balancing_sanitizers INTERFACE
+      -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+      -fno-sanitize-recover=undefined)
+    target_link_options(wrench_balancing_sanitizers INTERFACE -fsanitize=address,undefined)
+  elseif(WRENCH_BALANCING_SANITIZE)
     target_compile_options(wrench_balancing_sanitizers INTERFACE
       -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
     target_link_options(wrench_balancing_sanitizers INTERFACE -fsanitize=address,undefined)

@@ -1,0 +1,3 @@
+version: 2
+tray: {}
+unknown_key: 1

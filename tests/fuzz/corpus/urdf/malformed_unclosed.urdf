@@ -1,0 +1,1 @@
+<robot name="r"><link name="a"/><joint name="j" type="revolute"><parent link="a"/><child link="b"/><limit lower="1" upper="0" velocity="-1"/></joint><link name="b"/>
