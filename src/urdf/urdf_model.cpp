@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <map>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
@@ -88,6 +89,42 @@ ParseResult parse_with_urdfdom(const std::string& xml) {
   return result;
 }
 
+// urdfdom 3.0 accepts a link that is the child of two joints (the joint read last becomes its
+// parent) and so a loop of links that never reaches the root: walking up from such a link never
+// ends. Returns what is wrong ("" for a tree), naming the link and the joints.
+std::string kinematic_loop(const ::urdf::ModelInterface& model) {
+  std::map<std::string, std::string> parent_joint;  // child link -> the joint naming it
+  for (const auto& [name, joint] : model.joints_) {
+    if (!joint) continue;
+    const auto [first, inserted] = parent_joint.emplace(joint->child_link_name, name);
+    if (!inserted) {
+      return "link '" + joint->child_link_name + "' is the child of two joints, '" + first->second +
+             "' and '" + name + "': a robot description must be a tree (no kinematic loops)";
+    }
+  }
+  const std::size_t links = model.links_.size();
+  for (const auto& [name, link] : model.links_) {
+    std::size_t depth = 0;
+    for (::urdf::LinkConstSharedPtr l = link; l; l = l->getParent()) {
+      if (++depth > links) {
+        return "link '" + name + "' is on a kinematic loop: its parents never reach a root link";
+      }
+    }
+  }
+  return "";
+}
+
+// A model with a loop holds shared_ptr cycles (parent -> child links and joints); cut them so
+// that the refused model is freed.
+void cut_links(::urdf::ModelInterface& model) {
+  for (auto& entry : model.links_) {
+    if (!entry.second) continue;
+    entry.second->child_links.clear();
+    entry.second->child_joints.clear();
+    entry.second->parent_joint.reset();
+  }
+}
+
 }  // namespace
 
 UrdfModel::UrdfModel(std::shared_ptr<const Impl> impl) : impl_(std::move(impl)) {}
@@ -114,6 +151,11 @@ UrdfModel UrdfModel::from_string(const std::string& xml, const std::string& sour
         "urdf::UrdfModel", "source", "'" + source + "'",
         "urdfdom cannot parse this robot description: " +
             (parsed.errors.empty() ? std::string("(no message)") : parsed.errors));
+  }
+  const std::string loop = kinematic_loop(*parsed.model);
+  if (!loop.empty()) {
+    cut_links(*parsed.model);
+    throw_invalid_argument("urdf::UrdfModel", "source", "'" + source + "'", loop);
   }
   const ::urdf::LinkConstSharedPtr root = parsed.model->getRoot();
   if (!root) {  // urdfdom already refuses this; kept as a guard for other versions

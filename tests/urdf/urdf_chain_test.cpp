@@ -233,6 +233,29 @@ TEST(UrdfChainErrors, RevoluteWithoutLimitsIsRejectedByUrdfdom) {
       {"urdfdom cannot parse", "no velocity"});
 }
 
+// Found by fuzzing (tests/fuzz/corpus/urdf/crash_kinematic_loop.urdf): urdfdom accepts a link
+// with two parent joints, and chain() then walked up the loop until memory ran out.
+TEST(UrdfChainErrors, KinematicLoopsAreRefused) {
+  expect_error(
+      [] {
+        UrdfModel::from_string(
+            robot(link("a") + link("b") + link("c") + joint("j1", "fixed", "a", "b") +
+                  joint("j2", "fixed", "b", "c") + joint("j3", "fixed", "c", "b")),
+            "loop.urdf");
+      },
+      {"urdf::UrdfModel", "'loop.urdf'", "link 'b' is the child of two joints, 'j1' and 'j3'",
+       "no kinematic loops"});
+  // A loop off the tree, each link with one parent: a -> root, b <-> c.
+  expect_error(
+      [] {
+        UrdfModel::from_string(
+            robot(link("a") + link("b") + link("c") + joint("j1", "revolute", "b", "c") +
+                  joint("j2", "revolute", "c", "b")),
+            "ring.urdf");
+      },
+      {"'ring.urdf'", "is on a kinematic loop"});
+}
+
 TEST(UrdfChainErrors, MissingLinks) {
   const UrdfModel model = UrdfModel::from_string(two_joint_arm(), "arm.urdf");
   expect_error([&] { model.chain("nope", "tool"); },
