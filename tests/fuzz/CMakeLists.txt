@@ -18,7 +18,9 @@ function(wrench_balancing_add_fuzzer name)
     set(target fuzz_replay_${name})
     add_executable(${target} ${ARG_SOURCES} "${WB_FUZZ_DIR}/replay_main.cpp")
     add_test(NAME fuzz_replay.${name} COMMAND ${target} "${WB_FUZZ_DIR}/corpus/${name}")
-    set_tests_properties(fuzz_replay.${name} PROPERTIES LABELS fuzz_replay TIMEOUT 120)
+    # The leak suppressions matter under the asan preset (lsan.supp says why).
+    set_tests_properties(fuzz_replay.${name} PROPERTIES LABELS fuzz_replay TIMEOUT 120
+      ENVIRONMENT "LSAN_OPTIONS=suppressions=${WB_FUZZ_DIR}/lsan.supp")
   endif()
   target_link_libraries(${target} PRIVATE ${ARG_LIBRARIES})
   target_include_directories(${target} PRIVATE "${WB_FUZZ_DIR}" ${ARG_INCLUDES})
