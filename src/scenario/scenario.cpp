@@ -23,6 +23,8 @@ namespace wrench_balancing::scenario {
 namespace {
 
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
+// The finest DMG angle step a scenario may ask for [deg]: 36000 samples of the circle.
+constexpr double kMinAngleResolutionDeg = 0.01;
 
 // Typed access to YAML nodes that reports errors with the key path and the line.
 class Reader {
@@ -489,8 +491,14 @@ void parse_planning(const Reader& r, const YAML::Node& n, const std::string& pat
   PlanningSection& p = s.planning;
   if (n["resolution"]) p.resolution = r.positive(n["resolution"], Reader::join(path, "resolution"));
   if (n["angle_resolution_deg"]) {
-    p.angle_resolution =
-        r.positive(n["angle_resolution_deg"], Reader::join(path, "angle_resolution_deg")) * kDegree;
+    const YAML::Node a = n["angle_resolution_deg"];
+    const std::string ap = Reader::join(path, "angle_resolution_deg");
+    const double deg = r.number(a, ap);
+    if (!(deg >= kMinAngleResolutionDeg && deg <= 360.0)) {
+      r.fail(a, ap,
+             "must be in [0.01, 360] deg (at most 36000 DMG angle samples), got " + a.Scalar());
+    }
+    p.angle_resolution = deg * kDegree;
   }
   if (n["obstacle_cost"]) {
     p.obstacle_cost = r.number(n["obstacle_cost"], Reader::join(path, "obstacle_cost"));
@@ -799,6 +807,12 @@ optimization::BalancingWeights Scenario::solved_weights() const {
 planning::DmgOptions Scenario::dmg_options() const {
   planning::DmgOptions options;
   options.resolution = planning.resolution;
+  // The loader's bounds, in rad as it stores them (so every loaded scenario passes).
+  if (!(planning.angle_resolution >= kMinAngleResolutionDeg * kDegree &&
+        planning.angle_resolution <= 360.0 * kDegree)) {
+    throw_invalid_argument("Scenario", "planning.angle_resolution [rad]", planning.angle_resolution,
+                           "must be between 0.01 and 360 degrees");
+  }
   // At least 4 angle samples (90 degrees): a coarser circle cannot tell the tray's sides apart.
   options.angle_samples =
       static_cast<std::size_t>(std::max(4.0, std::round(kTwoPi / planning.angle_resolution)));

@@ -174,6 +174,35 @@ TEST(Scenario, WrongTypesAndValuesNameThePathAndLine) {
   }
 }
 
+// Found by fuzzing: angle_resolution_deg: 1e-300 loaded, and dmg_options() then cast 3.6e302
+// angle samples to std::size_t (undefined behaviour, reported by UBSan).
+TEST(Scenario, AngleResolutionOutsideItsRangeIsAnError) {
+  for (const char* value : {"1e-300", "0.001", "361", "1e300"}) {
+    const ScenarioError e =
+        error_of(std::string("tray: {}\nplanning:\n  angle_resolution_deg: ") + value + "\n");
+    EXPECT_EQ(e.key_path(), "planning.angle_resolution_deg") << e.what();
+    EXPECT_EQ(e.line(), 3) << e.what();
+    EXPECT_NE(std::string(e.what()).find("must be in [0.01, 360] deg"), std::string::npos)
+        << e.what();
+  }
+  for (const char* value : {"0.01", "360"}) {
+    const Scenario s = load_scenario_string(
+        std::string("tray: {}\nplanning: {angle_resolution_deg: ") + value + "}\n");
+    EXPECT_GE(s.dmg_options().angle_samples, 4u);
+  }
+  Scenario s = load_scenario_string("tray: {}\n");
+  s.planning.angle_resolution = 1e-300;  // set in code, past the loader
+  try {
+    s.dmg_options();
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("planning.angle_resolution"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("between 0.01 and 360 degrees"), std::string::npos)
+        << e.what();
+  }
+}
+
 // Found by fuzzing (tests/fuzz/corpus/scenario/outline_objects_events.yaml): the file loaded,
 // and only balancing_problem() threw, with no key or line.
 TEST(Scenario, RegionsTheTrayCannotHaveAreALoadError) {

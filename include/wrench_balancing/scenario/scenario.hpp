@@ -177,6 +177,7 @@ struct Scenario {
   /// Problem 1 for this scenario (resolved load, solved_weights(), regions).
   optimization::BalancingProblem balancing_problem() const;
   /// The DMG discretisation of `planning:` (resolution, angle samples from angle_resolution).
+  /// Throws std::invalid_argument when angle_resolution is not in [0.01, 360] deg.
   planning::DmgOptions dmg_options() const;
   /// The multi-start options, with `initial` set from grasps.initial when present.
   optimization::MultiStartOptions multistart_options() const;

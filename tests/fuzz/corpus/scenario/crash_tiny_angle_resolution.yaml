@@ -1,0 +1,2 @@
+tray: {}
+planning: {angle_resolution_deg: 1e-300}
