@@ -165,7 +165,11 @@ class Reader {
     if (node["yaw"]) yaw = number(node["yaw"], join(path, "yaw"));
     if (node["yaw_deg"]) yaw = number(node["yaw_deg"], join(path, "yaw_deg")) * kDegree;
     if (centre_out != nullptr) *centre_out = centre;
-    return model::Polygon2::oriented_rectangle(centre, size.x(), size.y(), yaw, path);
+    try {
+      return model::Polygon2::oriented_rectangle(centre, size.x(), size.y(), yaw, path);
+    } catch (const std::invalid_argument& e) {  // e.g. a size so small the area is 0
+      fail(node["size"], join(path, "size"), e.what());
+    }
   }
   // A map holding exactly one of `footprint: [[x, y]...]` or `box: {...}`.
   model::Polygon2 shape(const YAML::Node& node, const std::string& path,
@@ -230,8 +234,12 @@ void parse_tray(const Reader& r, const YAML::Node& n, const std::string& path, S
     if (!(size.x() > 0.0) || !(size.y() > 0.0)) {
       r.fail(n["size"], Reader::join(path, "size"), "length and width must be > 0");
     }
-    tray.outline = model::Polygon2::rectangle(-0.5 * size.x(), -0.5 * size.y(), 0.5 * size.x(),
-                                              0.5 * size.y(), "tray outline");
+    try {
+      tray.outline = model::Polygon2::rectangle(-0.5 * size.x(), -0.5 * size.y(), 0.5 * size.x(),
+                                                0.5 * size.y(), "tray outline");
+    } catch (const std::invalid_argument& e) {  // e.g. a size so small the area is 0
+      r.fail(n["size"], Reader::join(path, "size"), e.what());
+    }
   }
   if (n["thickness"]) tray.thickness = r.positive(n["thickness"], Reader::join(path, "thickness"));
   if (n["mass"]) tray.mass = r.non_negative(n["mass"], Reader::join(path, "mass"));

@@ -174,6 +174,19 @@ TEST(Scenario, WrongTypesAndValuesNameThePathAndLine) {
   }
 }
 
+// Found by fuzzing: a positive size too small for a polygon escaped as a bare
+// std::invalid_argument from Polygon2, without key or line.
+TEST(Scenario, DegenerateSizesAreALoadError) {
+  ScenarioError e = error_of("tray: {size: [0.3, 1e-92]}\n");
+  EXPECT_EQ(e.key_path(), "tray.size") << e.what();
+  EXPECT_EQ(e.line(), 1) << e.what();
+  EXPECT_NE(std::string(e.what()).find("degenerate"), std::string::npos) << e.what();
+  e = error_of("tray: {}\nobjects:\n  - {name: a, mass: 0.1, box: {size: [1e-200, 1e-200]}}\n");
+  EXPECT_EQ(e.key_path(), "objects[0].box.size") << e.what();
+  EXPECT_EQ(e.line(), 3) << e.what();
+  EXPECT_NE(std::string(e.what()).find("degenerate"), std::string::npos) << e.what();
+}
+
 // Found by fuzzing: angle_resolution_deg: 1e-300 loaded, and dmg_options() then cast 3.6e302
 // angle samples to std::size_t (undefined behaviour, reported by UBSan).
 TEST(Scenario, AngleResolutionOutsideItsRangeIsAnError) {
