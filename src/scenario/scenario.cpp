@@ -654,7 +654,17 @@ constexpr Section kSections[] = {
 
 // YAML leaves a key given twice to the reader, and yaml-cpp would silently use one of them:
 // refuse it anywhere in the file.
-void check_duplicate_keys(const Reader& r, const YAML::Node& node, const std::string& path) {
+// Deeper than any scenario needs; stops the walk on an alias that contains itself
+// (`tray: &a {size: [*a]}`), which YAML allows and which has no end.
+constexpr int kMaxNesting = 64;
+
+void check_duplicate_keys(const Reader& r, const YAML::Node& node, const std::string& path,
+                          int depth = 0) {
+  if (depth > kMaxNesting) {
+    r.fail(node, path,
+           "nested more than " + std::to_string(kMaxNesting) +
+               " levels deep (an alias that refers to itself?)");
+  }
   if (node.IsMap()) {
     std::map<std::string, int> seen;  // key -> line
     for (auto it = node.begin(); it != node.end(); ++it) {
@@ -667,11 +677,11 @@ void check_duplicate_keys(const Reader& r, const YAML::Node& node, const std::st
                  "duplicate key (first given at line " + std::to_string(previous->second) + ")");
         }
       }
-      check_duplicate_keys(r, it->second, where);
+      check_duplicate_keys(r, it->second, where, depth + 1);
     }
   } else if (node.IsSequence()) {
     for (std::size_t i = 0; i < node.size(); ++i) {
-      check_duplicate_keys(r, node[i], Reader::index(path, i));
+      check_duplicate_keys(r, node[i], Reader::index(path, i), depth + 1);
     }
   }
 }

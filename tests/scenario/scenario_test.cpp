@@ -174,6 +174,17 @@ TEST(Scenario, WrongTypesAndValuesNameThePathAndLine) {
   }
 }
 
+// Found by fuzzing: an alias inside the node it names made the duplicate-key walk recurse
+// until the stack overflowed.
+TEST(Scenario, AnAliasThatContainsItselfIsAnError) {
+  const ScenarioError e = error_of("tray: &a {size: [0.3, *a]}\n");
+  EXPECT_NE(std::string(e.what()).find("test.yaml"), std::string::npos) << e.what();
+  EXPECT_NE(std::string(e.what()).find("levels deep (an alias that refers to itself?)"),
+            std::string::npos)
+      << e.what();
+  EXPECT_EQ(e.key_path().rfind("tray.size[1]", 0), 0u) << e.key_path();
+}
+
 // Found by fuzzing: a positive size too small for a polygon escaped as a bare
 // std::invalid_argument from Polygon2, without key or line.
 TEST(Scenario, DegenerateSizesAreALoadError) {
