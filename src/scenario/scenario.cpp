@@ -23,6 +23,8 @@ namespace wrench_balancing::scenario {
 namespace {
 
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
+// The finest DMG angle step a scenario may ask for [deg]: 36000 samples of the circle.
+constexpr double kMinAngleResolutionDeg = 0.01;
 
 // Typed access to YAML nodes that reports errors with the key path and the line.
 class Reader {
@@ -163,7 +165,11 @@ class Reader {
     if (node["yaw"]) yaw = number(node["yaw"], join(path, "yaw"));
     if (node["yaw_deg"]) yaw = number(node["yaw_deg"], join(path, "yaw_deg")) * kDegree;
     if (centre_out != nullptr) *centre_out = centre;
-    return model::Polygon2::oriented_rectangle(centre, size.x(), size.y(), yaw, path);
+    try {
+      return model::Polygon2::oriented_rectangle(centre, size.x(), size.y(), yaw, path);
+    } catch (const std::invalid_argument& e) {  // e.g. a size so small the area is 0
+      fail(node["size"], join(path, "size"), e.what());
+    }
   }
   // A map holding exactly one of `footprint: [[x, y]...]` or `box: {...}`.
   model::Polygon2 shape(const YAML::Node& node, const std::string& path,
@@ -228,8 +234,12 @@ void parse_tray(const Reader& r, const YAML::Node& n, const std::string& path, S
     if (!(size.x() > 0.0) || !(size.y() > 0.0)) {
       r.fail(n["size"], Reader::join(path, "size"), "length and width must be > 0");
     }
-    tray.outline = model::Polygon2::rectangle(-0.5 * size.x(), -0.5 * size.y(), 0.5 * size.x(),
-                                              0.5 * size.y(), "tray outline");
+    try {
+      tray.outline = model::Polygon2::rectangle(-0.5 * size.x(), -0.5 * size.y(), 0.5 * size.x(),
+                                                0.5 * size.y(), "tray outline");
+    } catch (const std::invalid_argument& e) {  // e.g. a size so small the area is 0
+      r.fail(n["size"], Reader::join(path, "size"), e.what());
+    }
   }
   if (n["thickness"]) tray.thickness = r.positive(n["thickness"], Reader::join(path, "thickness"));
   if (n["mass"]) tray.mass = r.non_negative(n["mass"], Reader::join(path, "mass"));
@@ -489,8 +499,14 @@ void parse_planning(const Reader& r, const YAML::Node& n, const std::string& pat
   PlanningSection& p = s.planning;
   if (n["resolution"]) p.resolution = r.positive(n["resolution"], Reader::join(path, "resolution"));
   if (n["angle_resolution_deg"]) {
-    p.angle_resolution =
-        r.positive(n["angle_resolution_deg"], Reader::join(path, "angle_resolution_deg")) * kDegree;
+    const YAML::Node a = n["angle_resolution_deg"];
+    const std::string ap = Reader::join(path, "angle_resolution_deg");
+    const double deg = r.number(a, ap);
+    if (!(deg >= kMinAngleResolutionDeg && deg <= 360.0)) {
+      r.fail(a, ap,
+             "must be in [0.01, 360] deg (at most 36000 DMG angle samples), got " + a.Scalar());
+    }
+    p.angle_resolution = deg * kDegree;
   }
   if (n["obstacle_cost"]) {
     p.obstacle_cost = r.number(n["obstacle_cost"], Reader::join(path, "obstacle_cost"));
@@ -638,7 +654,17 @@ constexpr Section kSections[] = {
 
 // YAML leaves a key given twice to the reader, and yaml-cpp would silently use one of them:
 // refuse it anywhere in the file.
-void check_duplicate_keys(const Reader& r, const YAML::Node& node, const std::string& path) {
+// Deeper than any scenario needs; stops the walk on an alias that contains itself
+// (`tray: &a {size: [*a]}`), which YAML allows and which has no end.
+constexpr int kMaxNesting = 64;
+
+void check_duplicate_keys(const Reader& r, const YAML::Node& node, const std::string& path,
+                          int depth = 0) {
+  if (depth > kMaxNesting) {
+    r.fail(node, path,
+           "nested more than " + std::to_string(kMaxNesting) +
+               " levels deep (an alias that refers to itself?)");
+  }
   if (node.IsMap()) {
     std::map<std::string, int> seen;  // key -> line
     for (auto it = node.begin(); it != node.end(); ++it) {
@@ -651,12 +677,36 @@ void check_duplicate_keys(const Reader& r, const YAML::Node& node, const std::st
                  "duplicate key (first given at line " + std::to_string(previous->second) + ")");
         }
       }
-      check_duplicate_keys(r, it->second, where);
+      check_duplicate_keys(r, it->second, where, depth + 1);
     }
   } else if (node.IsSequence()) {
     for (std::size_t i = 0; i < node.size(); ++i) {
-      check_duplicate_keys(r, node[i], Reader::index(path, i));
+      check_duplicate_keys(r, node[i], Reader::index(path, i), depth + 1);
     }
+  }
+}
+
+// Builds Problem 1 once, so that what no single section can check (the edge_band preset on a
+// non-convex outline, a region the tray cannot hold, a load that makes no problem) is an error of
+// the file, reported at load time with its key, rather than an exception of a later
+// balancing_problem() or grasp_regions().
+void check_balancing_problem(const Reader& r, const YAML::Node& root, const Scenario& s) {
+  // Nodes are only copied here, never assigned: a YAML::Node assignment rewrites the document.
+  const YAML::Node balancing = root["balancing"];
+  const YAML::Node at_balancing = balancing ? balancing : root;
+  const bool has_regions = balancing && balancing.IsMap() && balancing["regions"];
+  const YAML::Node at_regions = has_regions ? balancing["regions"] : at_balancing;
+  try {
+    static_cast<void>(s.grasp_regions());
+  } catch (const std::invalid_argument& e) {
+    r.fail(at_regions, "balancing.regions",
+           std::string("these regions cannot be built for this tray: ") + e.what());
+  }
+  try {
+    s.balancing_problem().validate();
+  } catch (const std::invalid_argument& e) {
+    r.fail(at_balancing, "balancing",
+           std::string("the scenario gives no valid balancing problem: ") + e.what());
   }
 }
 
@@ -685,6 +735,7 @@ Scenario parse_root(const YAML::Node& root, const std::string& source) {
     }
     sec.parse(r, node, std::string(sec.key), s);
   }
+  check_balancing_problem(r, root, s);
   return s;
 }
 
@@ -774,6 +825,12 @@ optimization::BalancingWeights Scenario::solved_weights() const {
 planning::DmgOptions Scenario::dmg_options() const {
   planning::DmgOptions options;
   options.resolution = planning.resolution;
+  // The loader's bounds, in rad as it stores them (so every loaded scenario passes).
+  if (!(planning.angle_resolution >= kMinAngleResolutionDeg * kDegree &&
+        planning.angle_resolution <= 360.0 * kDegree)) {
+    throw_invalid_argument("Scenario", "planning.angle_resolution [rad]", planning.angle_resolution,
+                           "must be between 0.01 and 360 degrees");
+  }
   // At least 4 angle samples (90 degrees): a coarser circle cannot tell the tray's sides apart.
   options.angle_samples =
       static_cast<std::size_t>(std::max(4.0, std::round(kTwoPi / planning.angle_resolution)));

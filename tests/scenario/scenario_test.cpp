@@ -174,6 +174,77 @@ TEST(Scenario, WrongTypesAndValuesNameThePathAndLine) {
   }
 }
 
+// Found by fuzzing: an alias inside the node it names made the duplicate-key walk recurse
+// until the stack overflowed.
+TEST(Scenario, AnAliasThatContainsItselfIsAnError) {
+  const ScenarioError e = error_of("tray: &a {size: [0.3, *a]}\n");
+  EXPECT_NE(std::string(e.what()).find("test.yaml"), std::string::npos) << e.what();
+  EXPECT_NE(std::string(e.what()).find("levels deep (an alias that refers to itself?)"),
+            std::string::npos)
+      << e.what();
+  EXPECT_EQ(e.key_path().rfind("tray.size[1]", 0), 0u) << e.key_path();
+}
+
+// Found by fuzzing: a positive size too small for a polygon escaped as a bare
+// std::invalid_argument from Polygon2, without key or line.
+TEST(Scenario, DegenerateSizesAreALoadError) {
+  ScenarioError e = error_of("tray: {size: [0.3, 1e-92]}\n");
+  EXPECT_EQ(e.key_path(), "tray.size") << e.what();
+  EXPECT_EQ(e.line(), 1) << e.what();
+  EXPECT_NE(std::string(e.what()).find("degenerate"), std::string::npos) << e.what();
+  e = error_of("tray: {}\nobjects:\n  - {name: a, mass: 0.1, box: {size: [1e-200, 1e-200]}}\n");
+  EXPECT_EQ(e.key_path(), "objects[0].box.size") << e.what();
+  EXPECT_EQ(e.line(), 3) << e.what();
+  EXPECT_NE(std::string(e.what()).find("degenerate"), std::string::npos) << e.what();
+}
+
+// Found by fuzzing: angle_resolution_deg: 1e-300 loaded, and dmg_options() then cast 3.6e302
+// angle samples to std::size_t (undefined behaviour, reported by UBSan).
+TEST(Scenario, AngleResolutionOutsideItsRangeIsAnError) {
+  for (const char* value : {"1e-300", "0.001", "361", "1e300"}) {
+    const ScenarioError e =
+        error_of(std::string("tray: {}\nplanning:\n  angle_resolution_deg: ") + value + "\n");
+    EXPECT_EQ(e.key_path(), "planning.angle_resolution_deg") << e.what();
+    EXPECT_EQ(e.line(), 3) << e.what();
+    EXPECT_NE(std::string(e.what()).find("must be in [0.01, 360] deg"), std::string::npos)
+        << e.what();
+  }
+  for (const char* value : {"0.01", "360"}) {
+    const Scenario s = load_scenario_string(
+        std::string("tray: {}\nplanning: {angle_resolution_deg: ") + value + "}\n");
+    EXPECT_GE(s.dmg_options().angle_samples, 4u);
+  }
+  Scenario s = load_scenario_string("tray: {}\n");
+  s.planning.angle_resolution = 1e-300;  // set in code, past the loader
+  try {
+    s.dmg_options();
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("planning.angle_resolution"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("between 0.01 and 360 degrees"), std::string::npos)
+        << e.what();
+  }
+}
+
+// Found by fuzzing (tests/fuzz/corpus/scenario/outline_objects_events.yaml): the file loaded,
+// and only balancing_problem() threw, with no key or line.
+TEST(Scenario, RegionsTheTrayCannotHaveAreALoadError) {
+  const ScenarioError e = error_of(
+      "tray:\n  outline: [[-0.15, -0.1], [0.15, -0.1], [0.15, 0.0], [0.0, 0.0], [0.0, 0.1],"
+      " [-0.15, 0.1]]\nbalancing:\n  regions: {preset: edge_band}\n");
+  EXPECT_EQ(e.key_path(), "balancing.regions");
+  EXPECT_EQ(e.line(), 4);
+  EXPECT_NE(std::string(e.what()).find("test.yaml"), std::string::npos) << e.what();
+  EXPECT_NE(std::string(e.what()).find("cannot be built for this tray"), std::string::npos)
+      << e.what();
+  EXPECT_NE(std::string(e.what()).find("non-convex"), std::string::npos) << e.what();
+  // The band preset on a convex outline is fine.
+  EXPECT_NO_THROW(load_scenario_string(
+      "tray:\n  outline: [[-0.15, -0.1], [0.15, -0.1], [0.17, 0.0], [0.15, 0.1], [-0.15, 0.1],"
+      " [-0.17, 0.0]]\nbalancing:\n  regions: {preset: edge_band}\n"));
+}
+
 TEST(Scenario, SyntaxErrorsAndMissingFilesAreReported) {
   const ScenarioError e = error_of("tray: {size: [0.3, 0.2}\n");
   EXPECT_GT(e.line(), 0);
