@@ -476,20 +476,11 @@ PlanRequest Balancer::make_request() {
 
 void Balancer::do_planning(Time now) {
   if (!worker_) {  // inline: the tick waits for the planner (deterministic, for studies)
-    const PlanRequest request = make_request();
-    const auto wall_start = std::chrono::steady_clock::now();
-    std::unique_ptr<BalancePlan> plan;
+    // An exception out of the planner is a bug (or memory exhaustion); it must not escape the
+    // control tick: run_planner turns it into a message, and nothing moves.
+    double ms = 0.0;
     std::string error;
-    // The planner reports failures as a status; an exception out of it is a bug (or memory
-    // exhaustion). It must not escape the control tick: nothing moves, and the reason says so.
-    try {
-      plan = planner_.plan(request);
-    } catch (const std::exception& e) {
-      error = e.what();
-    }
-    const double ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall_start)
-            .count();
+    std::unique_ptr<BalancePlan> plan = run_planner(planner_, make_request(), ms, error);
     take_plan(std::move(plan), ms, error, now);
     return;
   }

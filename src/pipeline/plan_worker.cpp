@@ -6,6 +6,24 @@
 
 namespace wrench_balancing::pipeline {
 
+std::unique_ptr<BalancePlan> run_planner(BalancePlanner& planner, const PlanRequest& request,
+                                         double& wall_ms, std::string& error) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::unique_ptr<BalancePlan> plan;
+  error.clear();
+  try {
+    plan = planner.plan(request);
+  } catch (const std::exception& e) {
+    error = e.what();
+    if (error.empty()) error = "an exception without a message";
+  } catch (...) {
+    error = "an exception that is not a std::exception";
+  }
+  wall_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return plan;
+}
+
 PlanWorker::PlanWorker(BalancePlanner& planner) : planner_(planner), thread_([this] { run(); }) {}
 
 PlanWorker::~PlanWorker() {
@@ -74,19 +92,9 @@ void PlanWorker::run() {
     running_ = true;
     lock.unlock();
 
-    const auto t0 = std::chrono::steady_clock::now();
-    std::unique_ptr<BalancePlan> plan;
+    double ms = 0.0;
     std::string error;
-    try {
-      plan = planner_.plan(request);
-    } catch (const std::exception& e) {
-      error = e.what();
-      if (error.empty()) error = "an exception without a message";
-    } catch (...) {
-      error = "an exception that is not a std::exception";
-    }
-    const double ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    std::unique_ptr<BalancePlan> plan = run_planner(planner_, request, ms, error);
 
     lock.lock();
     running_ = false;

@@ -78,11 +78,16 @@ StandardPlanner::StandardPlanner(const StandardPlannerConfig& config)
   reach_regions_ = config_.regions;
 }
 
+double StandardPlanner::grasp_search_distance() const noexcept {
+  // Algorithm 1's own rule (PlannerOptions::grasp_search_distance), so that reach and the
+  // in-hand planner find the same nodes.
+  return config_.in_hand.grasp_search_distance > 0.0 ? config_.in_hand.grasp_search_distance
+                                                     : 1.5 * dmg_.options().resolution;
+}
+
 bool StandardPlanner::reachable_target(int arm, const Vector2& p) const {
   if (reach_[k(arm)] == nullptr) return true;
-  const double search = config_.in_hand.grasp_search_distance > 0.0
-                            ? config_.in_hand.grasp_search_distance
-                            : 1.5 * dmg_.options().resolution;
+  const double search = grasp_search_distance();
   return planning::select_target(dmg_, p, search, &reach_[k(arm)]->forbidden).status == Status::kOk;
 }
 
@@ -104,9 +109,7 @@ void StandardPlanner::update_reach(const PlanRequest& request, BalancePlan& plan
     return;
   }
   const auto t0 = Clock::now();
-  const double search = config_.in_hand.grasp_search_distance > 0.0
-                            ? config_.in_hand.grasp_search_distance
-                            : 1.5 * dmg_.options().resolution;
+  const double search = grasp_search_distance();
   for (int i = 0; i < 2; ++i) {
     const planning::Grasp grasp{request.grasps[k(i)].p_T, request.grasps[k(i)].theta};
     const planning::NodeGrasp start = planning::locate_grasp(dmg_, grasp, search);
@@ -227,9 +230,7 @@ std::unique_ptr<BalancePlan> StandardPlanner::plan(const PlanRequest& request) {
     // from the edge) when the arm can turn to it there, else the angle the flood reached it at.
     std::vector<double>& angles = target_angles_[k(i)];
     angles = reach_[k(i)]->theta;
-    const double search = config_.in_hand.grasp_search_distance > 0.0
-                              ? config_.in_hand.grasp_search_distance
-                              : 1.5 * dmg_.options().resolution;
+    const double search = grasp_search_distance();
     for (const Vector2& p : targets) {
       const planning::NodeGrasp g =
           planning::select_target(dmg_, p, search, &reach_[k(i)]->forbidden);

@@ -87,36 +87,29 @@ ReplanSetup& setup() {
   return s;
 }
 
-/// Optimise -> DMG + Algorithm 1 -> IK and trajectories -> execution plan, from a known COM
-/// (argument: which of the eight COM places). A failed plan is slow: IK spends its time budget
-/// on an unreachable contact before it says so.
-void BM_PlanFromEstimate(benchmark::State& state) {
-  ReplanSetup& s = setup();
-  const auto& request = s.requests[static_cast<std::size_t>(state.range(0))];
+/// Plans the request at COM place state.range(0) with `planner`, counting the plans found.
+void plan_from_estimate(benchmark::State& state, pipeline::StandardPlanner& planner) {
+  const auto& request = setup().requests[static_cast<std::size_t>(state.range(0))];
   std::size_t ok = 0, runs = 0;
   for (auto _ : state) {
-    const auto plan = s.planner.plan(request);
+    const auto plan = planner.plan(request);
     benchmark::DoNotOptimize(plan.get());
     ok += plan->status == Status::kOk ? 1 : 0;
     ++runs;
   }
   state.counters["plans_ok"] = static_cast<double>(ok) / static_cast<double>(runs);
 }
+
+/// Optimise -> DMG + Algorithm 1 -> IK and trajectories -> execution plan, from a known COM
+/// (argument: which of the eight COM places), with reach (the default). The first call floods
+/// each arm's reach; later calls at the same tray pose reuse it.
+void BM_PlanFromEstimate(benchmark::State& state) { plan_from_estimate(state, setup().planner); }
 BENCHMARK(BM_PlanFromEstimate)->DenseRange(0, 7)->Unit(benchmark::kMillisecond);
 
-/// The same without reach (without_reach()): a failed plan is slow there, because the IK
-/// spends its attempts on an unreachable contact before it says no.
+/// The same without reach (without_reach()): the first wave's planner, which finds out in the
+/// motion step what the arms cannot reach.
 void BM_PlanFromEstimateWithoutReach(benchmark::State& state) {
-  ReplanSetup& s = setup();
-  const auto& request = s.requests[static_cast<std::size_t>(state.range(0))];
-  std::size_t ok = 0, runs = 0;
-  for (auto _ : state) {
-    const auto plan = s.planner_without_reach.plan(request);
-    benchmark::DoNotOptimize(plan.get());
-    ok += plan->status == Status::kOk ? 1 : 0;
-    ++runs;
-  }
-  state.counters["plans_ok"] = static_cast<double>(ok) / static_cast<double>(runs);
+  plan_from_estimate(state, setup().planner_without_reach);
 }
 BENCHMARK(BM_PlanFromEstimateWithoutReach)->DenseRange(0, 7)->Unit(benchmark::kMillisecond);
 

@@ -17,6 +17,12 @@
 
 namespace wrench_balancing::pipeline {
 
+/// Runs planner.plan(request): the plan, or null with `error` set to the text of what it threw
+/// (an exception out of a planner is a bug); `wall_ms` is its wall time. Used by the worker and
+/// by the Balancer's inline mode.
+std::unique_ptr<BalancePlan> run_planner(BalancePlanner& planner, const PlanRequest& request,
+                                         double& wall_ms, std::string& error);
+
 class PlanWorker {
  public:
   /// Starts the thread. The planner must outlive the worker.

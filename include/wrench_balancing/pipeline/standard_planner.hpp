@@ -102,6 +102,8 @@ class StandardPlanner final : public BalancePlanner {
   /// Problem 1's regions cut to reach_[] into reach_regions_ (recut only after a new flood).
   /// Returns false (and sets `message`) when an arm can reach no part of its region.
   bool cut_regions(std::string& message);
+  /// How far from a point its DMG node may be [m] (Algorithm 1's grasp_search_distance rule).
+  double grasp_search_distance() const noexcept;
   /// True when `arm` reaches a DMG node near p (or reach is not in use for it).
   bool reachable_target(int arm, const Vector2& p) const;
   /// Forbids `arm` the nodes within one DMG cell of p (into retry_masks_, copied from its reach
