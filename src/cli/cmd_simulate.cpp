@@ -75,7 +75,8 @@ void write_trace_csv(const std::string& path, const sim::EpisodeResult& ep) {
   if (!f) throw UsageError("cannot write '" + path + "'");
   f << "t_s,state,moving_arm,force_error_n,torque_error_nm,true_force_error_n,"
        "true_torque_error_nm,arm1_force_n,arm2_force_n,arm1_torque_nm,arm2_torque_nm,"
-       "p1_x_m,p1_y_m,p2_x_m,p2_y_m,com_est_x_m,com_est_y_m,com_true_x_m,com_true_y_m\n";
+       "p1_x_m,p1_y_m,p2_x_m,p2_y_m,com_est_x_m,com_est_y_m,com_true_x_m,com_true_y_m,"
+       "force_difference_n\n";
   f << std::setprecision(9);
   for (const auto& r : ep.trace) {
     f << r.t << "," << to_string(r.state) << "," << r.moving_arm + 1 << "," << r.force_error << ","
@@ -83,7 +84,7 @@ void write_trace_csv(const std::string& path, const sim::EpisodeResult& ep) {
       << r.arm_force[0] << "," << r.arm_force[1] << "," << r.arm_torque[0] << "," << r.arm_torque[1]
       << "," << r.grasps[0].p_T.x() << "," << r.grasps[0].p_T.y() << "," << r.grasps[1].p_T.x()
       << "," << r.grasps[1].p_T.y() << "," << r.p_com_estimate.x() << "," << r.p_com_estimate.y()
-      << "," << r.p_com_true.x() << "," << r.p_com_true.y() << "\n";
+      << "," << r.p_com_true.x() << "," << r.p_com_true.y() << "," << r.force_difference << "\n";
   }
 }
 
@@ -183,6 +184,8 @@ void run_simulate(const SimulateArguments& args) {
       j["final_force_error_n"] = r.report.final_force_error;
       j["initial_torque_error_nm"] = r.report.initial_torque_error;
       j["final_torque_error_nm"] = r.report.final_torque_error;
+      j["initial_force_difference_n"] = r.report.initial_force_difference;
+      j["final_force_difference_n"] = r.report.final_force_difference;
       j["plan_time_ms"] = r.report.plan_time_ms;
       j["execution_time_s"] = r.report.execution_time;
       j["p_com"] = to_json_array(r.report.p_com);

@@ -210,12 +210,13 @@ bool Balancer::read_inputs(Time now) {
     }
     ok &= samples_[k(i)].status == robot::SampleStatus::kOk;
   }
-  // eq. (7): f_e, and tau_e = r_a x f_com as the filter's measurement model reads it (the
+  // eq. (7)/(9): f_e and tau_e = r_a x f_com as the filter's measurement model reads them (the
   // equilibrium form holds whatever the split of the load between the grasps).
   const estimation::ComKalmanFilterOptions& filter = options_.estimator.filter;
   const estimation::MeasuredBalance balance = estimation::measured_balance(
       grasp_measurement(), filter.min_normal_force, filter.measurement_model);
   telemetry_.f_e = telemetry_.load[1].force() - telemetry_.load[0].force();
+  telemetry_.f_e_lever = balance.valid ? balance.f_e_lever : telemetry_.f_e;
   telemetry_.tau_e =
       balance.valid ? balance.tau_e
                     : Vector3(0.5 * (telemetry_.load[0].torque() + telemetry_.load[1].torque()));
@@ -334,7 +335,8 @@ void Balancer::update_estimate(bool usable, Time now) {
     corrective_requests_ = 0;
     if (state_ == BalancerState::kVerifying) load_changed_while_verifying_ = true;
     if (state_ == BalancerState::kEstimating) {  // start the window again on the new load
-      f_com_mean_.clear(), f_e_mean_.clear(), tau_e_mean_.clear(), p_com_mean_.clear();
+      f_com_mean_.clear(), f_e_mean_.clear(), f_difference_mean_.clear(), tau_e_mean_.clear(),
+          p_com_mean_.clear();
       covariance_settled_ = false;
       trace_checkpoint_ = -1.0;
       arm_force_mean_[0].clear(), arm_force_mean_[1].clear();
@@ -342,7 +344,8 @@ void Balancer::update_estimate(bool usable, Time now) {
     }
   }
   f_com_mean_.add(telemetry_.load[0].force() + telemetry_.load[1].force());
-  f_e_mean_.add(telemetry_.f_e);
+  f_e_mean_.add(telemetry_.f_e_lever);
+  f_difference_mean_.add(telemetry_.f_e);
   tau_e_mean_.add(telemetry_.tau_e);
   for (int i = 0; i < 2; ++i) {
     arm_force_mean_[k(i)].add(Vector3(telemetry_.load[k(i)].force().norm(), 0, 0));
@@ -356,7 +359,8 @@ void Balancer::on_idle(Time now) {
     load_changed_while_verifying_ = false;
     report_ = BalanceReport{};
     report_.request_time = now;
-    f_com_mean_.clear(), f_e_mean_.clear(), tau_e_mean_.clear(), p_com_mean_.clear();
+    f_com_mean_.clear(), f_e_mean_.clear(), f_difference_mean_.clear(), tau_e_mean_.clear(),
+        p_com_mean_.clear();
     arm_force_mean_[0].clear(), arm_force_mean_[1].clear();
     tray_position_mean_.clear();
     tray_quaternion_sum_.setZero();
@@ -403,6 +407,7 @@ void Balancer::on_verifying(Time now) {
   if (now - state_entered_ >= options_.verify_time && f_e_mean_.n > 0) {
     report_.final_force_error = f_e_mean_.mean().norm();
     report_.final_torque_error = tau_e_mean_.mean().norm();
+    report_.final_force_difference = f_difference_mean_.mean().norm();
     for (int i = 0; i < 2; ++i) report_.final_arm_force[k(i)] = arm_force_mean_[k(i)].mean().x();
     log_.record(now, EventKind::kVerified, "measured torque error after the move", -1,
                 report_.final_torque_error);
@@ -446,6 +451,7 @@ void Balancer::on_verifying(Time now) {
 PlanRequest Balancer::make_request() {
   report_.initial_force_error = f_e_mean_.mean().norm();
   report_.initial_torque_error = tau_e_mean_.mean().norm();
+  report_.initial_force_difference = f_difference_mean_.mean().norm();
   for (int i = 0; i < 2; ++i) report_.initial_arm_force[k(i)] = arm_force_mean_[k(i)].mean().x();
   PlanRequest request;
   request.p_com = options_.average_estimate && p_com_mean_.n > 0 ? p_com_mean_.mean()
@@ -597,7 +603,7 @@ void Balancer::do_executing(Time now) {
     report_.execution_end = now;
     report_.execution_time = now - report_.execution_start;
     planned_weight_ = f_com_mean_.mean().norm();
-    f_com_mean_.clear(), f_e_mean_.clear(), tau_e_mean_.clear();
+    f_com_mean_.clear(), f_e_mean_.clear(), f_difference_mean_.clear(), tau_e_mean_.clear();
     arm_force_mean_[0].clear(), arm_force_mean_[1].clear();
     stream_holds(-1);
     enter(BalancerState::kVerifying, now);

@@ -32,7 +32,8 @@ TraceSample trace_row(const backend::SimulatedCell& sim, const pipeline::Balance
   row.t = sim.now();
   row.state = balancer.state();
   row.moving_arm = tm.moving_arm;
-  row.force_error = tm.f_e.norm();
+  row.force_error = tm.f_e_lever.norm();
+  row.force_difference = tm.f_e.norm();
   row.torque_error = tm.tau_e.norm();
   row.true_force_error = truth.wrenches.f_e.norm();
   row.true_torque_error = truth.wrenches.tau_e.norm();

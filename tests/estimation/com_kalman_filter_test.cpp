@@ -160,6 +160,45 @@ TEST(ComObservation, PaperFormPutsAPhysicalComHalfwayToTheGraspLine) {
   }
 }
 
+TEST(MeasuredBalance, IsFreeOfHowTheGraspsSplitTheLoad) {
+  // Random grasps, COMs, tilted loads and splits, including force shares far from the lever
+  // rule (grasps that take part of the load's weight as wrist torque). Truth by hand: the COM's
+  // offset from the grasp line, r_a = (I - u u^T)(p_com - p1) with u along p2 - p1, and the
+  // lever-rule shares of the COM's projection on the line, s = u . (p_com - p1) / |p2 - p1|:
+  // f1 = (1 - s) f_com, f2 = s f_com.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-0.15, 0.15);
+  std::uniform_real_distribution<double> share(-0.5, 1.5);
+  for (int i = 0; i < 200; ++i) {
+    const Vector3 p1(u(rng) - 0.2, u(rng), 0), p2(u(rng) + 0.2, u(rng), 0), c(u(rng), u(rng), 0);
+    const Vector3 f_com(u(rng), u(rng), -4.0 + u(rng));
+    const Split split{share(rng), 10 * u(rng), share(rng), Vector3(u(rng), u(rng), u(rng))};
+    const ComMeasurement m = simulate(p1, p2, c, f_com, Vector3::Zero(), split);
+    const MeasuredBalance b = measured_balance(m, 0.5);
+    ASSERT_TRUE(b.valid);
+    const Vector3 line = p2 - p1;
+    const Vector3 along = line.normalized();
+    const Vector3 r_a = (c - p1) - along * along.dot(c - p1);
+    const double s = along.dot(c - p1) / line.norm();
+    EXPECT_LT((b.p_com - c).norm(), 1e-12);
+    EXPECT_LT((b.tau_e - r_a.cross(f_com)).norm(), 1e-12);
+    EXPECT_LT((b.f_e_lever - (s * f_com - (1.0 - s) * f_com)).norm(), 1e-12);
+    // f_e keeps what the arms physically carry, split and all.
+    EXPECT_LT((b.f_e - (m.f2 - m.f1)).norm(), 1e-15);
+  }
+}
+
+TEST(MeasuredBalance, TooLittleNormalLoadOrNonFiniteDataIsInvalid) {
+  ComMeasurement m = simulate(kP1, kP2, Vector3(0.01, 0.02, 0), Vector3(0, 0, -0.2));
+  EXPECT_FALSE(measured_balance(m, 0.5).valid);  // 0.2 N of normal load, 0.5 N required
+  m = simulate(kP1, kP2, Vector3(0.01, 0.02, 0), Vector3(0, 0, -3.0));
+  EXPECT_TRUE(measured_balance(m, 0.5).valid);
+  m.tau2.y() = std::nan("");
+  EXPECT_FALSE(measured_balance(m, 0.5).valid);
+  m = simulate(kP1, kP1, Vector3(0.01, 0.02, 0), Vector3(0, 0, -3.0));  // one grasp point
+  EXPECT_FALSE(measured_balance(m, 0.5).valid);
+}
+
 TEST(ComKalmanFilter, EquilibriumEstimateLandsWithinAMillimetreForRandomSplits) {
   // Many seeded runs, each with its own random split and noisy data at the paper's noise level:
   // the equilibrium estimate is within 1 mm of the true COM whatever the split.

@@ -39,6 +39,7 @@
 #include <wrench_balancing/core/status.hpp>
 #include <wrench_balancing/core/types.hpp>
 #include <wrench_balancing/estimation/chi_square.hpp>
+#include <wrench_balancing/model/wrench_model.hpp>
 
 namespace wrench_balancing::estimation {
 
@@ -160,18 +161,31 @@ inline ComObservation make_observation(
   return o;
 }
 
-/// The measured balance of eq. (7)/(9): f_e and tau_e from two grasp wrenches.
+/// The measured balance of eq. (7)/(9) from two grasp wrenches.
+///
+/// The tray's equilibrium fixes f_com = f1 + f2 and z = p_com x f_com (the COM), but not how the
+/// load is split between two rigid grasps (docs/conventions.md): the measured f2 - f1 carries, on
+/// top of the lever rule of eq. (2), the part of the load that the grasps' rotational stiffness
+/// takes as wrist torque about the in-plane axis across the grasp line. No plan can predict that
+/// part (it depends on the arms' stiffness), so comparing it with a plan's prediction asks for
+/// corrective moves that cannot help. kEquilibrium therefore reports the balance as the wrench
+/// model defines it, at the COM the sample measures: p_hat from z = C p_hat (least squares in
+/// the tray plane), then eq. (1)-(9) at (p1, p2, p_hat, f_com). Both are split-free:
+///  - tau_e = r_a x f_com, the load's moment about the grasp line (eq. 5-7),
+///  - f_e_lever = (r'_1 - r'_2) f_com, the lever-rule imbalance (eq. 9),
+/// and f_e keeps the physical f2 - f1 (what the arms carry, for reports and load checks).
+/// kPaper: eq. (7) as printed, tau_e = (tau1 + tau2)/2 (half the load's moment on a real robot)
+/// and f_e_lever = f_e = f2 - f1.
 struct MeasuredBalance {
-  bool valid = false;               ///< false for NaN/Inf input or a load too small (see below)
-  Vector3 f_com = Vector3::Zero();  ///< f1 + f2 [N]
-  Vector3 f_e = Vector3::Zero();    ///< eq. (7): f2 - f1 [N]
-  Vector3 tau_e = Vector3::Zero();  ///< r_a x f_com as measured [N m]
+  bool valid = false;                   ///< false for NaN/Inf input or a load too small
+  Vector3 f_com = Vector3::Zero();      ///< f1 + f2 [N]
+  Vector3 f_e = Vector3::Zero();        ///< eq. (7): f2 - f1 as measured [N]
+  Vector3 f_e_lever = Vector3::Zero();  ///< eq. (9) at the measured COM (see above) [N]
+  Vector3 tau_e = Vector3::Zero();      ///< r_a x f_com as measured [N m]
+  Vector3 p_com = Vector3::Zero();      ///< kEquilibrium: the sample's COM, z = 0 [m]
 };
 
-/// f_e = f2 - f1 and tau_e = r_a x f_com from a measurement. kEquilibrium: tau_e = z - q x
-/// f_com with the equilibrium z and q = r'_1 p2 + r'_2 p1 (eq. 14 from the measured forces), the
-/// load's moment about the point q on the grasp line, whatever the split. kPaper: eq. (7) as
-/// printed, (tau1 + tau2)/2, which is half of that on a real robot.
+/// See MeasuredBalance. Noexcept and allocation-free (real-time path).
 inline MeasuredBalance measured_balance(
     const ComMeasurement& m, double min_normal_force,
     MeasurementModel model = MeasurementModel::kEquilibrium) noexcept {
@@ -182,12 +196,20 @@ inline MeasuredBalance measured_balance(
   b.f_e = m.f2 - m.f1;
   if (model == MeasurementModel::kPaper) {
     b.tau_e = 0.5 * (m.tau1 + m.tau2);  // eq. (7)
+    b.f_e_lever = b.f_e;
     b.valid = true;
     return b;
   }
-  if (o.status != ComUpdateStatus::kAccepted) return b;  // q needs eq. (14)
-  const Vector3 q = o.r1_prime * m.p2 + o.r2_prime * m.p1;
-  b.tau_e = o.z - q.cross(o.f_com);
+  if (o.status != ComUpdateStatus::kAccepted) return b;  // too little normal load for p_hat
+  // p_hat: least squares of C E s = z (C E is 3 x 2 of rank 2 when f_com has a normal part).
+  const Matrix2 normal = o.C.transpose() * o.C;
+  if (!(normal.determinant() > 0.0)) return b;
+  const Vector2 s = normal.inverse() * (o.C.transpose() * o.z);  // closed-form 2 x 2 inverse
+  b.p_com = Vector3(s.x(), s.y(), 0.0);
+  const model::WrenchModelResult w = model::evaluate(m.p1, m.p2, b.p_com, o.f_com);
+  if (w.status != Status::kOk || !s.allFinite()) return b;
+  b.tau_e = w.quantities.tau_e;
+  b.f_e_lever = w.quantities.f_e;
   b.valid = true;
   return b;
 }

@@ -151,9 +151,13 @@ struct BalancerTelemetry {
   BalancerState state = BalancerState::kIdle;
   bool data_valid = false;
   std::array<Wrench, 2> load{};
-  Vector3 f_e = Vector3::Zero();  ///< measured f2 - f1 (eq. 7) [N]
-  /// Measured r_a x f_com (eq. 7), read with the filter's measurement model [N m].
-  Vector3 tau_e = Vector3::Zero();
+  Vector3 f_e = Vector3::Zero();  ///< measured f2 - f1 (eq. 7), the arms' physical split [N]
+  /// The balance as the plan predicts it, read with the filter's measurement model
+  /// (estimation::MeasuredBalance): f_e of eq. (9) and tau_e = r_a x f_com of eq. (7) at the COM
+  /// this sample measures. With the default equilibrium model both are free of the part of
+  /// the load the grasps' stiffness moves between them, which no plan can predict.
+  Vector3 f_e_lever = Vector3::Zero();                ///< [N]
+  Vector3 tau_e = Vector3::Zero();                    ///< [N m]
   std::array<planning::ContactWaypoint, 2> grasps{};  ///< from FK and vision
   Vector3 p_com = Vector3::Zero();                    ///< current estimate [m]
   Matrix2 com_covariance = Matrix2::Zero();
@@ -167,10 +171,16 @@ struct BalanceReport {
   robot::Time request_time = 0.0;
   robot::Time execution_start = 0.0;
   robot::Time execution_end = 0.0;
-  double initial_force_error = 0.0;   ///< measured |f_e| before [N]
-  double initial_torque_error = 0.0;  ///< measured |tau_e| before [N m]
-  double final_force_error = 0.0;     ///< measured |f_e| after [N]
-  double final_torque_error = 0.0;    ///< measured |tau_e| after [N m]
+  /// Measured balance before and after, as BalancerTelemetry::f_e_lever and tau_e read it (the
+  /// quantities the plan predicts and the verification compares).
+  double initial_force_error = 0.0;   ///< |f_e| before [N]
+  double initial_torque_error = 0.0;  ///< |tau_e| before [N m]
+  double final_force_error = 0.0;     ///< |f_e| after [N]
+  double final_torque_error = 0.0;    ///< |tau_e| after [N m]
+  /// The measured |f2 - f1| (BalancerTelemetry::f_e) before and after: what the arms carry,
+  /// split by their stiffness as well as by the lever rule [N].
+  double initial_force_difference = 0.0;
+  double final_force_difference = 0.0;
   std::array<double, 2> initial_arm_force{}, final_arm_force{};
   double plan_time_ms = 0.0;        ///< wall-clock time of planning [ms]
   double execution_time = 0.0;      ///< [s] on the cell's clock
@@ -284,7 +294,7 @@ class Balancer {
   std::array<robot::JointVector, 2> hold_q_{};
 
   // Estimation window statistics.
-  Mean f_com_mean_, f_e_mean_, tau_e_mean_, p_com_mean_;
+  Mean f_com_mean_, f_e_mean_, f_difference_mean_, tau_e_mean_, p_com_mean_;
   // Mean tray pose over the estimation window (one entry per new vision sample): the plan's
   // trajectories must start where the arms are, and a single noisy pose can move the tray by
   // more than that tolerance.
