@@ -75,6 +75,9 @@ std::string upper_pad_geom(int arm) { return numbered("upper_pad_", arm + 1); }
 std::string finger_geom(int arm) { return numbered("upper_finger_body_", arm + 1); }
 std::string finger_joint(int arm) { return numbered("upper_finger_slide_", arm + 1); }
 std::string mount_joint(int arm) { return numbered("compliant_mount_", arm + 1); }
+std::string mount_in_plane_joint(int arm, int axis) {
+  return numbered(axis == 0 ? "compliant_mount_a_" : "compliant_mount_b_", arm + 1);
+}
 std::string grip_actuator(int arm) { return numbered("grip_force_", arm + 1); }
 std::string force_sensor(int arm) { return numbered("wrist_force_", arm + 1); }
 std::string torque_sensor(int arm) { return numbered("wrist_torque_", arm + 1); }
@@ -191,7 +194,21 @@ std::string build(const backend::SimCellConfig& config, const MujocoOptions& opt
         << "        <joint name=\"" << mount_joint(i) << "\" type=\"slide\" axis=\"";
     xml.vec(g.normal_S);
     xml << "\" stiffness=\"" << options.mount_stiffness << "\" damping=\"" << options.mount_damping
-        << "\"/>\n"
+        << "\"/>\n";
+    // The arm yields in the tray's plane too: without it, any in-plane mismatch between the two
+    // grasps became a squeeze up to the pads' friction limit (docs/mujoco.md, "Compliant mount").
+    if (options.mount_in_plane_stiffness > 0.0) {
+      const Vector3 a = g.normal_S.unitOrthogonal();
+      const Vector3 b = g.normal_S.cross(a);
+      for (const auto& [axis, joint] :
+           {std::pair{a, mount_in_plane_joint(i, 0)}, std::pair{b, mount_in_plane_joint(i, 1)}}) {
+        xml << "        <joint name=\"" << joint << "\" type=\"slide\" axis=\"";
+        xml.vec(axis);
+        xml << "\" stiffness=\"" << options.mount_in_plane_stiffness << "\" damping=\""
+            << options.mount_in_plane_damping << "\"/>\n";
+      }
+    }
+    xml
         << "        <inertial pos=\"";
     xml.vec(base_com);
     xml << "\" mass=\"" << base_mass << "\" diaginertia=\"2e-4 2e-4 2e-4\"/>\n"

@@ -37,6 +37,8 @@ std::string upper_pad_geom(int arm);
 std::string finger_geom(int arm);
 std::string finger_joint(int arm);
 std::string mount_joint(int arm);
+/// The in-plane mount joints of `arm` (axis 0 or 1; MujocoOptions::mount_in_plane_stiffness).
+std::string mount_in_plane_joint(int arm, int axis);
 std::string grip_actuator(int arm);
 std::string force_sensor(int arm);
 std::string torque_sensor(int arm);

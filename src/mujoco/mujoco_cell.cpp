@@ -650,6 +650,23 @@ MujocoCell::MujocoCell(const SimCellConfig& config, const MujocoOptions& options
     throw_invalid_argument("MujocoOptions", "support_pad_impedance", options.support_pad_impedance,
                            "must be in (0, 0.99] (MuJoCo solimp)");
   }
+  if (!(options.mount_stiffness > 0.0) || !std::isfinite(options.mount_stiffness)) {
+    throw_invalid_argument("MujocoOptions", "mount_stiffness", options.mount_stiffness,
+                           "must be positive and finite");
+  }
+  if (!(options.mount_in_plane_stiffness >= 0.0) ||
+      !std::isfinite(options.mount_in_plane_stiffness)) {
+    throw_invalid_argument("MujocoOptions", "mount_in_plane_stiffness",
+                           options.mount_in_plane_stiffness,
+                           "must be finite and non-negative (0: rigid in the plane)");
+  }
+  for (const auto& [name, value] : {std::pair{"mount_damping", options.mount_damping},
+                                    std::pair{"mount_in_plane_damping",
+                                              options.mount_in_plane_damping}}) {
+    if (!(value >= 0.0) || !std::isfinite(value)) {
+      throw_invalid_argument("MujocoOptions", name, value, "must be finite and non-negative");
+    }
+  }
   if (!(options.pad_friction > 0.0) || !(options.finger_mass > 0.0) ||
       !(options.housing_mass > 0.0)) {
     throw_invalid_argument("MujocoOptions", "pad_friction/finger_mass/housing_mass",

@@ -97,6 +97,22 @@ TEST(MujocoCell, ReportsItsBackendAndRejectsBadOptions) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("support_pad_impedance"), std::string::npos) << e.what();
   }
+  MujocoOptions bad_mount;
+  bad_mount.mount_stiffness = std::nan("");
+  try {
+    MujocoCell rejected(SimCellConfig::paper_cell(), bad_mount);
+    ADD_FAILURE() << "a NaN mount_stiffness was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("mount_stiffness"), std::string::npos) << e.what();
+  }
+  // The in-plane mount springs are there only when asked for.
+  EXPECT_EQ(sim.mjcf().find("compliant_mount_a_1"), std::string::npos);
+  MujocoOptions in_plane;
+  in_plane.mount_in_plane_stiffness = 3000.0;
+  const MujocoCell compliant(SimCellConfig::paper_cell(), in_plane);
+  EXPECT_NE(compliant.mjcf().find("<joint name=\"compliant_mount_b_2\" type=\"slide\""),
+            std::string::npos);
+  EXPECT_FALSE(compliant.truth().dropped) << compliant.truth().failure;
   SimCellConfig off_tray = SimCellConfig::paper_cell();
   off_tray.initial_grasps[0].p_T = Vector2(-0.5, 0.0);
   EXPECT_THROW(MujocoCell{off_tray}, std::invalid_argument);

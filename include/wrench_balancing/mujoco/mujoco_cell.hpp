@@ -61,6 +61,14 @@ struct MujocoOptions {
   /// a planned path and the simulated tray into newtons (docs/mujoco.md).
   double mount_stiffness = 3000.0;
   double mount_damping = 50.0;
+  /// Compliance of each mount in the tray's plane (two slide joints across the normal) [N/m],
+  /// [N s/m]; 0 (the default): rigid in the plane. A position-controlled arm yields in every
+  /// direction, but a gripper on in-plane springs moves with real velocities, so a sliding
+  /// finger drags the tray like a welded gripper does (Limitations in docs/mujoco.md): with
+  /// 3000 N/m, `reproduce --backend mujoco` had 9 safety stops where the rigid mount has 4
+  /// (docs/validation.md). Kept as an option for studies of the drag.
+  double mount_in_plane_stiffness = 0.0;
+  double mount_in_plane_damping = 50.0;
   /// The tray settles in the grasps this long before t = 0 [s]; meanwhile each mount's spring
   /// is preloaded so that the tray's mid-plane ends at the grippers' TCPs.
   double settle_time = 0.6;
