@@ -41,7 +41,8 @@ struct SeriesResult {
   double mean_initial_force = 0, mean_final_force = 0, mean_initial_torque = 0,
          mean_final_torque = 0, mean_execution_time = 0, max_execution_time = 0,
          mean_plan_time_ms = 0;
-  std::vector<sim::EpisodeResult> episodes;
+  std::vector<sim::EpisodeResult> episodes;  // in run order: run k has seed base_seed + k
+  std::uint32_t base_seed = 0;
 };
 
 // One run's scenario: the paper's tray and settings, random objects and initial grasps.
@@ -83,6 +84,7 @@ scenario::Scenario make_run(const SeriesSpec& spec, std::uint32_t seed) {
 SeriesResult run_series(const SeriesSpec& spec, std::uint32_t base_seed, sim::Backend backend) {
   SeriesResult out;
   out.spec = spec;
+  out.base_seed = base_seed;
   sim::EpisodeOptions options;
   options.stop_when_done = true;
   int executed = 0;
@@ -261,12 +263,32 @@ void run_reproduce(const ReproduceArguments& args) {
                           (req.plan_message.empty() ? "" : ": " + req.plan_message));
       }
       j["not_executed_reasons"] = reasons;
+      // Every run that did not end balanced, with its seed: `make_run` rebuilds its scenario.
+      Json unbalanced = Json::array();
+      int collisions = 0, dropped = 0;
+      for (std::size_t run = 0; run < r.episodes.size(); ++run) {
+        const sim::EpisodeResult& ep = r.episodes[run];
+        collisions += ep.final_truth.collisions;
+        dropped += ep.dropped ? 1 : 0;
+        if (ep.outcome == sim::EpisodeOutcome::kBalanced) continue;
+        Json u;
+        u["seed"] = r.base_seed + run;
+        u["outcome"] = std::string(sim::to_string(ep.outcome));
+        u["reason"] = ep.requests.empty() ? "" : std::string(ep.requests.back().report.reason);
+        u["collisions"] = ep.final_truth.collisions;
+        if (ep.final_truth.collisions > 0) u["last_collision"] = ep.final_truth.last_collision;
+        unbalanced.push_back(u);
+      }
+      j["collisions"] = collisions;
+      j["dropped"] = dropped;
+      j["runs_not_balanced"] = unbalanced;
       out.push_back(j);
     }
     print_json(std::cout, out);
     return;
   }
-  std::cout << "wrench_balancing reproduce: the paper's experiment series on the mock backend\n"
+  std::cout << "wrench_balancing reproduce: the paper's experiment series on the " << args.backend
+            << " backend\n"
             << "(gamma = 1000, d_min = 0.15 m, filter noise 0.1 I / 0.01 I, grasps kept on "
                "their sides, random objects and initial grasps, seed "
             << args.seed << ")\n\n";
@@ -320,8 +342,8 @@ void setup_reproduce(CLI::App& app) {
 
 const bool kReproduceRegistered = register_command(
     {"reproduce",
-     "Run the paper's force- and torque-balancing series (and one with both weights) on the "
-     "mock backend and compare with the paper's figures",
+     "Run the paper's force- and torque-balancing series (and one with both weights) on a "
+     "simulated backend and compare with the paper's figures",
      setup_reproduce});
 
 }  // namespace

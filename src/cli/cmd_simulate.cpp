@@ -3,6 +3,7 @@
 // time -> verify, and re-balance by itself when an object is added), prints a before/after table
 // and writes a trace and pictures.
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -76,7 +77,7 @@ void write_trace_csv(const std::string& path, const sim::EpisodeResult& ep) {
   f << "t_s,state,moving_arm,force_error_n,torque_error_nm,true_force_error_n,"
        "true_torque_error_nm,arm1_force_n,arm2_force_n,arm1_torque_nm,arm2_torque_nm,"
        "p1_x_m,p1_y_m,p2_x_m,p2_y_m,com_est_x_m,com_est_y_m,com_true_x_m,com_true_y_m,"
-       "force_difference_n\n";
+       "force_difference_n,arm1_measured_force_n,arm2_measured_force_n\n";
   f << std::setprecision(9);
   for (const auto& r : ep.trace) {
     f << r.t << "," << to_string(r.state) << "," << r.moving_arm + 1 << "," << r.force_error << ","
@@ -84,7 +85,8 @@ void write_trace_csv(const std::string& path, const sim::EpisodeResult& ep) {
       << r.arm_force[0] << "," << r.arm_force[1] << "," << r.arm_torque[0] << "," << r.arm_torque[1]
       << "," << r.grasps[0].p_T.x() << "," << r.grasps[0].p_T.y() << "," << r.grasps[1].p_T.x()
       << "," << r.grasps[1].p_T.y() << "," << r.p_com_estimate.x() << "," << r.p_com_estimate.y()
-      << "," << r.p_com_true.x() << "," << r.p_com_true.y() << "," << r.force_difference << "\n";
+      << "," << r.p_com_true.x() << "," << r.p_com_true.y() << "," << r.force_difference << ","
+      << r.measured_arm_force[0] << "," << r.measured_arm_force[1] << "\n";
   }
 }
 

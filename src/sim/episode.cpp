@@ -34,6 +34,10 @@ TraceSample trace_row(const backend::SimulatedCell& sim, const pipeline::Balance
   row.moving_arm = tm.moving_arm;
   row.force_error = tm.f_e_lever.norm();
   row.force_difference = tm.f_e.norm();
+  for (int i = 0; i < 2; ++i) {
+    row.measured_arm_force[static_cast<std::size_t>(i)] =
+        tm.load[static_cast<std::size_t>(i)].force().norm();
+  }
   row.torque_error = tm.tau_e.norm();
   row.true_force_error = truth.wrenches.f_e.norm();
   row.true_torque_error = truth.wrenches.tau_e.norm();

@@ -23,13 +23,14 @@ struct TraceSample {
   double t = 0.0;
   pipeline::BalancerState state = pipeline::BalancerState::kIdle;
   int moving_arm = -1;
-  double force_error = 0.0;            ///< measured |f_e| (BalancerTelemetry::f_e_lever) [N]
-  double torque_error = 0.0;           ///< measured |tau_e| [N m]
-  double force_difference = 0.0;       ///< measured |f2 - f1|, the arms' physical split [N]
-  double true_force_error = 0.0;       ///< simulation truth |f_e| [N]
-  double true_torque_error = 0.0;      ///< simulation truth |tau_e| [N m]
-  std::array<double, 2> arm_force{};   ///< truth |f_i| [N]
-  std::array<double, 2> arm_torque{};  ///< truth |tau_i| [N m]
+  double force_error = 0.0;           ///< measured |f_e| (BalancerTelemetry::f_e_lever) [N]
+  double torque_error = 0.0;          ///< measured |tau_e| [N m]
+  double force_difference = 0.0;      ///< measured |f2 - f1|, the arms' physical split [N]
+  double true_force_error = 0.0;      ///< simulation truth |f_e| [N]
+  double true_torque_error = 0.0;     ///< simulation truth |tau_e| [N m]
+  std::array<double, 2> arm_force{};  ///< truth |f_i| [N]
+  std::array<double, 2> measured_arm_force{};         ///< |f_i| as the safety monitor reads it [N]
+  std::array<double, 2> arm_torque{};                 ///< truth |tau_i| [N m]
   std::array<planning::ContactWaypoint, 2> grasps{};  ///< truth
   Vector2 p_com_estimate = Vector2::Zero();
   Vector2 p_com_true = Vector2::Zero();
