@@ -83,6 +83,34 @@ TEST(CliSimulate, TheDefaultDemoBalancesAndNoticesTheApple) {
   }
 }
 
+// The demo on the MuJoCo cell (issue "physics the system cannot fool itself with", done-when):
+// balanced, never dropped, the apple noticed and balanced again, no collision, and the true
+// torque about the grasp line (the scenario's masses at the simulated contacts) at most
+// 0.01 N m at the end. MuJoCo's two clamping grasps split the weight off the lever rule (the
+// measured f2 - f1 stays near 0.1 N): each request is still verified at once, because the
+// verification reads the balance free of that split (estimation::MeasuredBalance).
+TEST(CliSimulate, TheDefaultDemoBalancesOnMujocoToOneHundredthOfANewtonMetre) {
+  const auto run = run_cli({"simulate", "--backend", "mujoco", "--json", "--no-files"});
+  if (run.exit_code == 2 && run.err.find("no MuJoCo backend") != std::string::npos) {
+    GTEST_SKIP() << "this build has no MuJoCo backend";
+  }
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto json = nlohmann::json::parse(run.out);
+  EXPECT_EQ(json["backend"].get<std::string>(), "mujoco");
+  EXPECT_EQ(json["outcome"].get<std::string>(), "balanced");
+  EXPECT_FALSE(json["dropped"].get<bool>());
+  EXPECT_EQ(json["collisions"].get<int>(), 0);
+  EXPECT_LE(json["final_true_torque_error_nm"].get<double>(), 0.01);
+  ASSERT_EQ(json["requests"].size(), 2u) << run.out;
+  for (const auto& request : json["requests"]) {
+    EXPECT_EQ(request["reason"].get<std::string>(), "executed and verified") << request;
+  }
+  EXPECT_GT(json["requests"][1]["request_time_s"].get<double>(), 12.0);
+  EXPECT_LT(json["requests"][1]["request_time_s"].get<double>(), 13.0);
+  EXPECT_GT(json["requests"][0]["final_force_difference_n"].get<double>(),
+            5.0 * json["requests"][0]["final_force_error_n"].get<double>());
+}
+
 // --export-mjcf writes the MuJoCo backend's model: well-formed XML with the free tray body and
 // the wrist sensors. Bad uses are refused with exit code 2 and a message naming the option.
 TEST(CliSimulate, ExportMjcfWritesTheMujocoModel) {
