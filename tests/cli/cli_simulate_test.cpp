@@ -4,9 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -81,6 +85,46 @@ TEST(CliSimulate, TheDefaultDemoBalancesAndNoticesTheApple) {
     }
     EXPECT_GE(moved, 1u);
   }
+}
+
+// Removes the fields that measure the machine rather than the run (wall-clock times).
+nlohmann::json without_wall_clock(nlohmann::json j) {
+  j.erase("wall_time_ms");
+  j.erase("plan_time_ms");
+  for (auto& request : j["requests"]) request.erase("plan_time_ms");
+  return j;
+}
+
+// For a given seed the run is the same whatever the machine is doing: no decision depends on a
+// wall clock (the planner runs on a worker thread, and the simulated clock waits for it). The
+// demo twice, the second time while two threads keep both cores busy: the JSON summary less its
+// wall-clock fields, and the trace, are byte for byte the same (compared by hash and in full).
+TEST(CliSimulate, ASeededRunIsTheSameOnABusyMachine) {
+  const std::string out_dir = ::testing::TempDir() + "simulate_reproducible";
+  const auto run_once = [&] {
+    const auto run = run_cli({"simulate", "--json", "--out", out_dir});
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    return std::pair{without_wall_clock(nlohmann::json::parse(run.out)).dump(),
+                     read_file(out_dir + "/trace.csv")};
+  };
+  const auto idle = run_once();
+  std::atomic<bool> stop{false};
+  std::vector<std::thread> load;
+  for (int i = 0; i < 2; ++i) {
+    load.emplace_back([&stop] {
+      volatile double x = 1.0;
+      while (!stop.load(std::memory_order_relaxed)) x = x * 1.0000001 + 1e-9;
+    });
+  }
+  const auto busy = run_once();
+  stop = true;
+  for (auto& t : load) t.join();
+  ASSERT_FALSE(idle.second.empty());
+  const std::hash<std::string> hash;
+  EXPECT_EQ(hash(idle.first), hash(busy.first));
+  EXPECT_EQ(hash(idle.second), hash(busy.second));
+  EXPECT_EQ(idle.first, busy.first);
+  EXPECT_TRUE(idle.second == busy.second) << "the traces differ";
 }
 
 // The demo on the MuJoCo cell (issue "physics the system cannot fool itself with", done-when):
