@@ -57,6 +57,7 @@ struct SimulateArguments {
   std::uint32_t seed = 0;
   bool seed_set = false;
   double duration = 0.0;
+  double trace_period = 0.02;
   std::string out_dir = "simulate_output";
   bool json = false;
   bool print_scenario = false;
@@ -118,6 +119,7 @@ void run_simulate(const SimulateArguments& args) {
   }
   sim::EpisodeOptions options;
   options.duration = args.duration;
+  options.trace_period = args.trace_period;
   const sim::RunConfiguration config = sim::configure(s);
   if (!args.export_mjcf.empty()) write_mjcf(args.export_mjcf, *backend, config.cell);
   pipeline::StandardPlanner planner(config.planner);
@@ -260,6 +262,9 @@ void setup_simulate(CLI::App& app) {
   app.add_option("--seed", args->seed, "override simulation.seed")
       ->each([args](const std::string&) { args->seed_set = true; });
   app.add_option("--duration", args->duration, "simulated time [s] (default: the scenario's)");
+  app.add_option("--trace-period", args->trace_period, "seconds between rows of trace.csv")
+      ->check(CLI::Range(1e-4, 60.0))
+      ->capture_default_str();
   app.add_option("--out", args->out_dir, "folder for trace.csv, top_view.svg, errors.svg")
       ->capture_default_str();
   app.add_option("--backend", args->backend,

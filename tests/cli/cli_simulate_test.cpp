@@ -87,6 +87,26 @@ TEST(CliSimulate, TheDefaultDemoBalancesAndNoticesTheApple) {
   }
 }
 
+// --trace-period sets the trace's row spacing; the trace carries the measured arm forces the
+// safety monitor reads next to the cell's truth. A period of 0 is refused with exit code 2.
+TEST(CliSimulate, TracePeriodSetsTheRowSpacing) {
+  const std::string out_dir = ::testing::TempDir() + "simulate_trace_period";
+  const auto run =
+      run_cli({"simulate", "--duration", "1", "--trace-period", "0.1", "--out", out_dir, "--json"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  std::istringstream trace(read_file(out_dir + "/trace.csv"));
+  std::string header, row;
+  std::getline(trace, header);
+  EXPECT_NE(header.find("arm2_measured_force_n"), std::string::npos) << header;
+  std::vector<double> t;
+  while (std::getline(trace, row)) t.push_back(std::stod(row.substr(0, row.find(','))));
+  ASSERT_GE(t.size(), 10u);
+  for (std::size_t k = 1; k < t.size(); ++k) EXPECT_NEAR(t[k] - t[k - 1], 0.1, 1e-9);
+  const auto zero = run_cli({"simulate", "--trace-period", "0", "--no-files"});
+  EXPECT_EQ(zero.exit_code, 2);
+  EXPECT_NE(zero.err.find("--trace-period"), std::string::npos) << zero.err;
+}
+
 // Removes the fields that measure the machine rather than the run (wall-clock times).
 nlohmann::json without_wall_clock(nlohmann::json j) {
   j.erase("wall_time_ms");
