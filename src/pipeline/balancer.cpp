@@ -23,6 +23,61 @@ double weighted_error(double force_error, double torque_error, const BalancerOpt
 
 }  // namespace
 
+void BalancerOptions::validate() const {
+  constexpr const char* kWhere = "BalancerOptions";
+  // Every comparison is written so that NaN fails it.
+  const auto require = [&](bool ok, const std::string& field, double value, const char* rule) {
+    if (!ok || !std::isfinite(value)) throw_invalid_argument(kWhere, field, value, rule);
+  };
+  const auto positive = [&](const char* field, double value) {
+    require(value > 0.0, field, value, "must be positive and finite");
+  };
+  const auto non_negative = [&](const char* field, double value) {
+    require(value >= 0.0, field, value, "must be finite and non-negative");
+  };
+  positive("tray_thickness", tray_thickness);
+  positive("control_period", control_period);
+  non_negative("min_estimation_time", min_estimation_time);
+  require(max_estimation_time >= min_estimation_time, "max_estimation_time", max_estimation_time,
+          "must be finite and at least min_estimation_time");
+  positive("max_com_std", max_com_std);
+  non_negative("settled_covariance_change", settled_covariance_change);
+  positive("verify_time", verify_time);
+  positive("verify_weight_tolerance", verify_weight_tolerance);
+  non_negative("verify_error_tolerance", verify_error_tolerance);
+  require(max_corrective_requests >= 0, "max_corrective_requests", max_corrective_requests,
+          "must be non-negative");
+  non_negative("settle_time", settle_time);
+  positive("settle_tolerance", settle_tolerance);
+  positive("gripper_timeout", gripper_timeout);
+  non_negative("max_invalid_data_time", max_invalid_data_time);
+  positive("max_start_deviation", max_start_deviation);
+  require(min_relative_improvement >= 0.0 && min_relative_improvement < 1.0,
+          "min_relative_improvement", min_relative_improvement, "must be in [0, 1)");
+  non_negative("force_weight", force_weight);
+  non_negative("torque_weight", torque_weight);
+  require(force_weight + torque_weight > 0.0, "force_weight + torque_weight",
+          force_weight + torque_weight, "at least one weight must be positive");
+  require(load_margin > 0.0 && load_margin <= 1.0, "load_margin", load_margin, "must be in (0, 1]");
+  positive("plan_deadline", plan_deadline);
+  if (!preprocessing.gravity_B.allFinite() || !(preprocessing.gravity_B.norm() > 0.0)) {
+    throw_invalid_argument(kWhere, "preprocessing.gravity_B", preprocessing.gravity_B.norm(),
+                           "must be finite and non-zero");
+  }
+  for (std::size_t i = 0; i < 2; ++i) {
+    const std::string tool = "tools[" + std::to_string(i) + "]";
+    non_negative((tool + ".mass").c_str(), tools[i].mass);
+    if (!tools[i].p_SoC.allFinite() || !tools[i].bias_S.all_finite()) {
+      throw_invalid_argument(kWhere, tool + ".p_SoC/bias_S", "non-finite", "must be finite");
+    }
+  }
+  if (yumi.with_ft_sensor) positive("yumi.ft_sensor_length", yumi.ft_sensor_length);
+  non_negative("yumi.tcp_offset", yumi.tcp_offset);
+  estimator.filter.validate();
+  estimator.detector.validate();
+  safety.validate();
+}
+
 Balancer::Balancer(const robot::Cell& cell, BalancePlanner& planner, const BalancerOptions& options)
     : cell_(cell),
       planner_(planner),
@@ -35,27 +90,7 @@ Balancer::Balancer(const robot::Cell& cell, BalancePlanner& planner, const Balan
                            "every arm, gripper, sensor, the tray pose source and the clock are "
                            "required");
   }
-  if (!(options.control_period > 0.0) || !std::isfinite(options.control_period)) {
-    throw_invalid_argument("BalancerOptions", "control_period", options.control_period,
-                           "must be positive");
-  }
-  if (!(options.tray_thickness > 0.0)) {
-    throw_invalid_argument("BalancerOptions", "tray_thickness", options.tray_thickness,
-                           "must be positive");
-  }
-  if (!(options.min_estimation_time >= 0.0) ||
-      !(options.max_estimation_time >= options.min_estimation_time)) {
-    throw_invalid_argument("BalancerOptions", "max_estimation_time", options.max_estimation_time,
-                           "must be >= min_estimation_time >= 0");
-  }
-  if (!(options.load_margin > 0.0 && options.load_margin <= 1.0)) {
-    throw_invalid_argument("BalancerOptions", "load_margin", options.load_margin,
-                           "must be in (0, 1]");
-  }
-  if (!(options.plan_deadline > 0.0) || !std::isfinite(options.plan_deadline)) {
-    throw_invalid_argument("BalancerOptions", "plan_deadline", options.plan_deadline,
-                           "must be positive and finite");
-  }
+  options.validate();
   if (options.plan_in_worker) worker_ = std::make_unique<PlanWorker>(planner);
 }
 

@@ -3,6 +3,10 @@
 #include <wrench_balancing/pipeline/balancer.hpp>
 
 #include <gtest/gtest.h>
+#include <cmath>
+#include <functional>
+#include <string>
+#include <vector>
 
 #include <algorithm>
 #include <cstdint>
@@ -163,6 +167,57 @@ TEST(Balancer, IncompleteCellIsRejected) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("cell"), std::string::npos);
   }
+}
+
+// Fail closed: each numeric option set to NaN, and some to out-of-range values, is refused at
+// construction with a message that names the field, before the Balancer can touch the arms.
+TEST(Balancer, EveryBrokenOptionIsRefusedByName) {
+  mock::MockCell sim(backend::SimCellConfig::paper_cell());
+  FakePlanner planner(FakePlanner::Answer::kFail);
+  const double nan = std::nan("");
+  using Edit = std::function<void(BalancerOptions&)>;
+  const std::vector<std::pair<std::string, Edit>> cases{
+      {"tray_thickness", [&](BalancerOptions& o) { o.tray_thickness = nan; }},
+      {"control_period", [&](BalancerOptions& o) { o.control_period = 0.0; }},
+      {"min_estimation_time", [&](BalancerOptions& o) { o.min_estimation_time = nan; }},
+      {"max_estimation_time", [&](BalancerOptions& o) { o.max_estimation_time = 0.5; }},
+      {"max_com_std", [&](BalancerOptions& o) { o.max_com_std = nan; }},
+      {"settled_covariance_change", [&](BalancerOptions& o) { o.settled_covariance_change = -1; }},
+      {"verify_time", [&](BalancerOptions& o) { o.verify_time = nan; }},
+      {"verify_weight_tolerance", [&](BalancerOptions& o) { o.verify_weight_tolerance = nan; }},
+      {"verify_error_tolerance", [&](BalancerOptions& o) { o.verify_error_tolerance = nan; }},
+      {"max_corrective_requests", [&](BalancerOptions& o) { o.max_corrective_requests = -1; }},
+      {"settle_time", [&](BalancerOptions& o) { o.settle_time = nan; }},
+      {"settle_tolerance", [&](BalancerOptions& o) { o.settle_tolerance = 0.0; }},
+      {"gripper_timeout", [&](BalancerOptions& o) { o.gripper_timeout = nan; }},
+      {"max_invalid_data_time", [&](BalancerOptions& o) { o.max_invalid_data_time = nan; }},
+      {"max_start_deviation", [&](BalancerOptions& o) { o.max_start_deviation = nan; }},
+      {"min_relative_improvement", [&](BalancerOptions& o) { o.min_relative_improvement = 1.0; }},
+      {"force_weight", [&](BalancerOptions& o) { o.force_weight = nan; }},
+      {"torque_weight", [&](BalancerOptions& o) { o.torque_weight = -1.0; }},
+      {"force_weight + torque_weight",
+       [&](BalancerOptions& o) { o.force_weight = o.torque_weight = 0.0; }},
+      {"load_margin", [&](BalancerOptions& o) { o.load_margin = nan; }},
+      {"plan_deadline", [&](BalancerOptions& o) { o.plan_deadline = nan; }},
+      {"preprocessing.gravity_B", [&](BalancerOptions& o) { o.preprocessing.gravity_B.x() = nan; }},
+      {"tools[1].mass", [&](BalancerOptions& o) { o.tools[1].mass = nan; }},
+      {"tools[0].p_SoC", [&](BalancerOptions& o) { o.tools[0].p_SoC.z() = nan; }},
+      {"ft_sensor_length", [&](BalancerOptions& o) { o.yumi.ft_sensor_length = nan; }},
+      {"max_force", [&](BalancerOptions& o) { o.safety.arms[0].max_force = nan; }},
+      {"max_wrench_age", [&](BalancerOptions& o) { o.safety.max_wrench_age = nan; }},
+  };
+  for (const auto& [field, edit] : cases) {
+    BalancerOptions options;
+    edit(options);
+    try {
+      Balancer b(sim.cell(), planner, options);
+      ADD_FAILURE() << field << ": accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << field << ": " << e.what();
+    }
+  }
+  // The defaults pass.
+  EXPECT_NO_THROW(BalancerOptions{}.validate());
 }
 
 }  // namespace

@@ -143,6 +143,11 @@ struct BalancerOptions {
   /// A plan not ready this long after it was asked for is abandoned ("planning missed its
   /// deadline") [s, the cell's clock].
   double plan_deadline = 5.0;
+
+  /// Throws std::invalid_argument naming the first bad field: a NaN, infinite, negative or
+  /// inconsistent value (and those of the nested filter, detector, tool and safety options).
+  /// The Balancer calls it at construction, so broken settings stop before anything moves.
+  void validate() const;
 };
 
 /// What the Balancer measured in the last tick (all in T; loads are the tray's wrench at p_i).
