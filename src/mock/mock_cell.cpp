@@ -361,17 +361,8 @@ struct MockCell::Impl {
   }
 };
 
-MockCell::MockCell(const SimCellConfig& config) : impl_(std::make_unique<Impl>(config)) {
-  config.tray.validate();
-  config.gripper.validate();
-  config.grasp_stiffness[0].validate("SimCellConfig.grasp_stiffness[0]");
-  config.grasp_stiffness[1].validate("SimCellConfig.grasp_stiffness[1]");
-  config.payload[0].validate("SimCellConfig.payload[0]");
-  config.payload[1].validate("SimCellConfig.payload[1]");
-  if (!(config.physics_dt > 0.0) || !(config.sensor_rate > 0.0) || !(config.vision_rate > 0.0)) {
-    throw_invalid_argument("SimCellConfig", "physics_dt/sensor_rate/vision_rate", config.physics_dt,
-                           "must be positive");
-  }
+MockCell::MockCell(const SimCellConfig& config)
+    : impl_((config.validate(), std::make_unique<Impl>(config))) {  // validated before use
   Impl& s = *impl_;
   s.clock = std::make_unique<backend::SimClock>(*this);
   s.truth.objects = config.objects;

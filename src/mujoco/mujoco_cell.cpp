@@ -631,13 +631,7 @@ struct MujocoCell::Impl {
 };
 
 MujocoCell::MujocoCell(const SimCellConfig& config, const MujocoOptions& options)
-    : impl_(std::make_unique<Impl>(config, options)) {
-  config.tray.validate();
-  config.gripper.validate();
-  if (!(config.physics_dt > 0.0) || !(config.sensor_rate > 0.0) || !(config.vision_rate > 0.0)) {
-    throw_invalid_argument("SimCellConfig", "physics_dt/sensor_rate/vision_rate", config.physics_dt,
-                           "must be positive");
-  }
+    : impl_((config.validate(), std::make_unique<Impl>(config, options))) {  // validated first
   if (!(options.timestep > 0.0) || options.timestep > config.physics_dt) {
     throw_invalid_argument("MujocoOptions", "timestep", options.timestep,
                            "must be positive and at most SimCellConfig::physics_dt");
@@ -660,9 +654,9 @@ MujocoCell::MujocoCell(const SimCellConfig& config, const MujocoOptions& options
                            options.mount_in_plane_stiffness,
                            "must be finite and non-negative (0: rigid in the plane)");
   }
-  for (const auto& [name, value] : {std::pair{"mount_damping", options.mount_damping},
-                                    std::pair{"mount_in_plane_damping",
-                                              options.mount_in_plane_damping}}) {
+  for (const auto& [name, value] :
+       {std::pair{"mount_damping", options.mount_damping},
+        std::pair{"mount_in_plane_damping", options.mount_in_plane_damping}}) {
     if (!(value >= 0.0) || !std::isfinite(value)) {
       throw_invalid_argument("MujocoOptions", name, value, "must be finite and non-negative");
     }

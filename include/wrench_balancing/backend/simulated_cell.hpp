@@ -123,6 +123,12 @@ struct SimCellConfig {
   /// The paper's cell: tray at motion::default_tray_pose(), grasps at the middle of the short
   /// edges, SmartGripper tool parameters behind an F/T sensor, no objects.
   static SimCellConfig paper_cell();
+
+  /// Throws std::invalid_argument naming the first bad field: NaN, infinite, negative or
+  /// inconsistent values (hold_force_min must exceed slide_force_max, the rates and steps must be
+  /// positive, the pose, tools and initial grasps finite), and the nested tray, gripper,
+  /// stiffness and payload models. Both backends call it at construction.
+  void validate() const;
 };
 
 /// Ground truth of a simulation, for tests and reports (never seen by the Balancer).
