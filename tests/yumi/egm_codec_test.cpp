@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <random>
+#include <string>
 
 #include "yumi/fake_egm_robot.hpp"
 
@@ -199,6 +201,54 @@ TEST(EgmCodec, EncodesSensorWithFactsFieldNumbersAndAxisMapping) {
   EXPECT_NEAR(r.speed_7[0], 2.864788975654116, 1e-12);
   // Too small a buffer is refused, not overrun.
   EXPECT_EQ(codec.encode_sensor(s, buffer.data(), 10), 0u);
+}
+
+// The schema itself (src/yumi/egm.proto) against hand-built wire bytes from the facts' table.
+TEST(EgmSchema, SpeedRefCartesiansAreAnEgmCartesianSpeedOfSixDoubles) {
+  test::Wire speed, cartesians, sensor;
+  cartesians.unpacked_doubles(1, {1.0, -2.0, 3.0, 0.5, -0.5, 0.25});  // [mm/s], [deg/s]
+  speed.message_field(2, cartesians);
+  sensor.message_field(3, speed);
+  abb::egm::EgmSensor m;
+  ASSERT_TRUE(m.ParseFromArray(sensor.bytes.data(), static_cast<int>(sensor.bytes.size())));
+  ASSERT_TRUE(m.speedref().has_cartesians());
+  ASSERT_EQ(m.speedref().cartesians().value_size(), 6);
+  EXPECT_EQ(m.speedref().cartesians().value(1), -2.0);
+  EXPECT_EQ(m.speedref().cartesians().value(5), 0.25);
+  // What protobuf writes for it is the same field path: speedRef (3) . cartesians (2) . value (1).
+  std::string out;
+  ASSERT_TRUE(m.SerializeToString(&out));
+  std::multimap<std::uint32_t, test::WireField> top;
+  ASSERT_TRUE(test::parse_wire(std::vector<std::uint8_t>(out.begin(), out.end()), top));
+  const auto values = test::wire_doubles(test::wire_sub(test::wire_sub(top, 3), 2), 1);
+  EXPECT_EQ(values, (std::vector<double>{1.0, -2.0, 3.0, 0.5, -0.5, 0.25}));
+}
+
+TEST(EgmSchema, RobotCarriesTestSignalsAndMeasuredForceInEitherLayout) {
+  // Facts layout: measuredForce.force (1) repeated double.
+  test::Wire signals, force, robot;
+  signals.unpacked_doubles(1, {1.0, 2.0, 3.0});
+  force.unpacked_doubles(1, {0.5, -0.5, 9.81, 0.0, 0.0, 0.1});
+  robot.message_field(7, signals).message_field(9, force);
+  abb::egm::EgmRobot m;
+  ASSERT_TRUE(m.ParseFromArray(robot.bytes.data(), static_cast<int>(robot.bytes.size())));
+  ASSERT_EQ(m.testsignals().signals_size(), 3);
+  EXPECT_EQ(m.testsignals().signals(2), 3.0);
+  ASSERT_EQ(m.measuredforce().force_size(), 6);
+  EXPECT_EQ(m.measuredforce().force(2), 9.81);
+  // The other layout (a bool at 1, the forces packed at 2) still parses, the whole packet too:
+  // its fields are kept as unknown, and the codec decodes the joints as before.
+  const auto bytes = test::wire_robot_packet([] {
+    RobotPacket p = reference_packet();
+    p.with_unknown_fields = true;
+    return p;
+  }());
+  abb::egm::EgmRobot other;
+  ASSERT_TRUE(other.ParseFromArray(bytes.data(), static_cast<int>(bytes.size())));
+  EXPECT_TRUE(other.has_measuredforce());
+  EXPECT_EQ(other.measuredforce().force_size(), 0);
+  EXPECT_EQ(other.testsignals().signals_size(), 3);
+  EXPECT_EQ(other.utilizationrate(), 42.5);
 }
 
 }  // namespace
