@@ -79,7 +79,6 @@ struct OptoForceSensor::Impl {
   // Guarded by `mutex` (fixed-size copies only).
   mutable std::mutex mutex;
   bool has_record = false;
-  bool fresh = false;  // a record arrived since the last read()
   robot::WrenchSample latest;
   OptoForceStatus status;
 
@@ -112,7 +111,6 @@ struct OptoForceSensor::Impl {
       status.records_lost += forward - 1;
     }
     has_record = true;
-    fresh = true;
     ++status.records_received;
     status.last_status_word = r.status;
     status.last_record_time = now;
@@ -187,6 +185,10 @@ OptoForceSensor::OptoForceSensor(OptoForceConfig config)
   }
   if (!positive(c.start_resend_interval)) {
     throw_invalid_argument("OptoForceConfig", "start_resend_interval", c.start_resend_interval,
+                           "must be positive and finite [s]");
+  }
+  if (!positive(c.missing_after)) {
+    throw_invalid_argument("OptoForceConfig", "missing_after", c.missing_after,
                            "must be positive and finite [s]");
   }
   if (!(c.activation_timeout >= 0.0) || !std::isfinite(c.activation_timeout)) {
@@ -276,10 +278,12 @@ std::string_view OptoForceSensor::name() const noexcept { return impl_->config.n
 ReturnType OptoForceSensor::read(robot::WrenchSample& sample) noexcept {
   Impl& s = *impl_;
   if (s.lifecycle != LifecycleState::kActive) return ReturnType::kError;
+  const robot::Time now = steady_now();
   std::lock_guard<std::mutex> lock(s.mutex);
   sample = s.latest;
-  if (!s.fresh) sample.status = robot::SampleStatus::kMissing;
-  s.fresh = false;
+  if (!s.has_record || !(now - s.latest.stamp <= s.config.missing_after)) {
+    sample.status = robot::SampleStatus::kMissing;
+  }
   return ReturnType::kOk;
 }
 

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <thread>
+
 #include "yumi/fake_optoforce.hpp"
 #include "yumi/test_util.hpp"
 
@@ -96,8 +99,15 @@ TEST(OptoForceSensor, StreamsScaledWrenchAfterStart) {
   EXPECT_NEAR(s.F_S.torque().x(), 1.0, 1e-12);
   EXPECT_NEAR(s.F_S.torque().y(), -0.25, 1e-12);
   EXPECT_NEAR(s.F_S.torque().z(), 1e-5, 1e-15);
-  // Nothing new since: kMissing, with the previous values and stamp.
+  // Nothing new since: the same record, its stamp and sequence say it is not new...
   robot::WrenchSample again;
+  ASSERT_EQ(sensor.read(again), ReturnType::kOk);
+  EXPECT_EQ(again.status, SampleStatus::kOk);
+  EXPECT_EQ(again.sequence, 1u);
+  EXPECT_EQ(again.stamp, s.stamp);
+  EXPECT_EQ(again.F_S.force(), s.F_S.force());
+  // ... and once nothing has come for missing_after, kMissing, with the previous values.
+  std::this_thread::sleep_for(std::chrono::duration<double>(1.5 * c.missing_after));
   ASSERT_EQ(sensor.read(again), ReturnType::kOk);
   EXPECT_EQ(again.status, SampleStatus::kMissing);
   EXPECT_EQ(again.sequence, 1u);
@@ -210,6 +220,8 @@ TEST_F(OptoForceStream, WrongSizeDatagramsAreInvalid) {
   daq_.send({1, 2, 3});
   ASSERT_TRUE(test::wait_until([&] { return handled() == seen + 2; }));
   EXPECT_EQ(sensor_->status().packets_invalid, 2u);
+  // Invalid datagrams are no records: after missing_after without one, the sample is missing.
+  std::this_thread::sleep_for(std::chrono::duration<double>(1.5 * OptoForceConfig().missing_after));
   robot::WrenchSample s;
   ASSERT_EQ(sensor_->read(s), ReturnType::kOk);
   EXPECT_EQ(s.status, SampleStatus::kMissing);
@@ -228,6 +240,14 @@ TEST(OptoForceSensor, RejectsBadConfiguration) {
   c = OptoForceConfig{};
   c.counts_per_newton = 0.0;
   EXPECT_THROW(OptoForceSensor{c}, std::invalid_argument);
+  c = OptoForceConfig{};
+  c.missing_after = 0.0;
+  try {
+    OptoForceSensor s(c);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("missing_after = 0"), std::string::npos) << e.what();
+  }
   c = OptoForceConfig{};
   c.sensor_address = "sensor.local";
   EXPECT_THROW(OptoForceSensor{c}, std::invalid_argument);

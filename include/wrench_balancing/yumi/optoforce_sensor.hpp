@@ -8,8 +8,10 @@
 /// activate() sends the optional filter/rate/bias settings and "start streaming", resending
 /// "start" until records flow (UDP may drop it); while active a silent stream gets "start"
 /// again. read() returns the newest record: kOk, kFault for a non-zero status word, kMissing
-/// when no record arrived since the previous read (with the previous values). Records with an
-/// older or repeated sequence are dropped; sequence gaps are counted as lost.
+/// once no record has arrived for `missing_after` (with the last values). A read between two
+/// records gives the same record again, with its stamp and sequence: the caller tells new from
+/// old by those, as the Balancer does. Records with an older or repeated sequence are dropped;
+/// sequence gaps are counted as lost.
 
 #include <array>
 #include <cstddef>
@@ -65,6 +67,11 @@ struct OptoForceConfig {
   int filter = -1;  ///< 0..6 sends the filter command on activate; -1 leaves the device's
   int rate_ms = 0;  ///< > 0 sends the rate command (record period [ms]) on activate
   bool bias_on_activate = false;  ///< zero the sensor on activate (the pipeline has its own bias)
+  /// read() reports kMissing when the newest record is older than this [s]. 20 ms: 20 records
+  /// of the 1 kHz stream, so the scheduling jitter of a PC (two reads within one record period)
+  /// is not a dropout, and below the safety monitor's 50 ms wrench age. Raise it for a slower
+  /// record rate (rate_ms).
+  double missing_after = 0.020;
   double start_resend_interval = 0.05;  ///< resend "start" after this long without records [s]
   double activation_timeout = 1.0;      ///< activate() fails without a record by then [s]
 };
