@@ -137,6 +137,36 @@ if(WRENCH_BALANCING_BUILD_YUMI)
 endif()
 
 # ---------------------------------------------------------------------------------------------
+# wrench_balancing_loopback — the `yumi-loopback` backend: a fake YuMi controller on 127.0.0.1
+# (EGM, RWS with digest authentication, OptoForce DAQs) driven by the mock cell, and the real
+# adapter against it (docs/yumi.md). A test double and a CLI backend: static, not installed. Its
+# fake RWS server needs cpp-httplib and OpenSSL's MD5, which the adapter's tests use too.
+if(TARGET wrench_balancing_yumi)
+  find_package(PkgConfig QUIET)
+  if(PkgConfig_FOUND)
+    pkg_check_modules(WB_CPPHTTPLIB QUIET IMPORTED_TARGET cpp-httplib)
+  endif()
+  find_package(OpenSSL QUIET COMPONENTS Crypto)
+  if(WB_CPPHTTPLIB_FOUND AND TARGET OpenSSL::Crypto)
+    wrench_balancing_sources(WB_LOOPBACK_SOURCES loopback)
+    add_library(wrench_balancing_loopback STATIC ${WB_LOOPBACK_SOURCES})
+    wrench_balancing_library_properties(wrench_balancing_loopback loopback)
+    # src/ for the fakes' private headers ("loopback/fake_rws_server.hpp"), which the adapter's
+    # tests share; the generated EGM messages, whose code lives in wrench_balancing_yumi.
+    target_include_directories(wrench_balancing_loopback
+      PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>"
+      PRIVATE "$<TARGET_PROPERTY:wrench_balancing_yumi_proto,INTERFACE_INCLUDE_DIRECTORIES>")
+    add_dependencies(wrench_balancing_loopback wrench_balancing_yumi_proto)
+    target_link_libraries(wrench_balancing_loopback
+      PUBLIC wrench_balancing::sim wrench_balancing::yumi PkgConfig::WB_CPPHTTPLIB OpenSSL::Crypto
+             Threads::Threads
+      PRIVATE protobuf::libprotobuf)
+  else()
+    message(STATUS "wrench_balancing: no yumi-loopback backend (it needs cpp-httplib: "
+                   "libcpp-httplib-dev, pkg-config, and libssl-dev)")
+  endif()
+endif()
+
 # ---------------------------------------------------------------------------------------------
 # wrench_balancing::urdf — optional: arm chains from URDF robot descriptions (urdfdom, private);
 # see docs/bring_your_own_robot.md.

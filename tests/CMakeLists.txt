@@ -81,7 +81,7 @@ if(TARGET wrench_balancing_cli)
 endif()
 
 # Optional components and the packaging test keep their own CMakeLists.txt.
-foreach(area yumi mujoco urdf cmake_export)
+foreach(area yumi loopback mujoco urdf cmake_export)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt")
     add_subdirectory(${area})
   endif()

@@ -11,6 +11,13 @@ set_target_properties(wrench_balancing_cli PROPERTIES
 target_link_libraries(wrench_balancing_cli PRIVATE
   wrench_balancing::sim CLI11::CLI11 nlohmann_json::nlohmann_json)
 wrench_balancing_use_warnings(wrench_balancing_cli)
+# simulate --backend yumi-loopback, when the adapter and its fakes' libraries are there.
+if(TARGET wrench_balancing_loopback)
+  target_link_libraries(wrench_balancing_cli PRIVATE wrench_balancing_loopback)
+  target_compile_definitions(wrench_balancing_cli PRIVATE WRENCH_BALANCING_HAVE_LOOPBACK=1)
+else()
+  target_compile_definitions(wrench_balancing_cli PRIVATE WRENCH_BALANCING_HAVE_LOOPBACK=0)
+endif()
 # One translation unit for the whole tool: every subcommand instantiates the same CLI11 and
 # nlohmann::json templates, which cost most of each file's compile time; compiled together they
 # are instantiated once. (A precompiled header does not help: GCC replays its pending

@@ -1,7 +1,9 @@
 // `wrench_balancing simulate`: the main job. Runs the paper's tray with objects on it through the
 // whole loop on the mock backend (estimate -> optimise -> plan -> check -> execute one arm at a
 // time -> verify, and re-balance by itself when an object is added), prints a before/after table
-// and writes a trace and pictures.
+// and writes a trace and pictures. --backend mujoco runs it on the physics cell, --backend
+// yumi-loopback through the real YuMi adapter and real sockets against a fake controller (in
+// wall time: docs/yumi.md).
 
 #include <filesystem>
 #include <fstream>
@@ -14,6 +16,10 @@
 
 #include <wrench_balancing/scenario/scenario.hpp>
 #include <wrench_balancing/sim/episode.hpp>
+
+#if WRENCH_BALANCING_HAVE_LOOPBACK
+#include <wrench_balancing/loopback/loopback_cell.hpp>
+#endif
 
 #include "command_registry.hpp"
 #include "json_util.hpp"
@@ -50,6 +56,9 @@ simulation:
   events:
     - {t: 12.0, add: {name: apple, mass: 0.060, height: 0.07, box: {centre: [0.04, -0.05], size: [0.07, 0.07]}}}
 )";
+
+// The backend that runs the real YuMi adapter against a fake controller on 127.0.0.1.
+constexpr const char* kLoopbackBackend = "yumi-loopback";
 
 struct SimulateArguments {
   std::string scenario_path;
@@ -106,19 +115,41 @@ void run_simulate(const SimulateArguments& args) {
                              ? scenario::load_scenario_string(kDefaultScenario, "<default demo>")
                              : scenario::load_scenario_file(args.scenario_path);
   if (args.seed_set) s.simulation.seed = args.seed;
-  const std::optional<sim::Backend> backend = sim::parse_backend(args.backend);
-  if (!backend) throw UsageError("--backend = '" + args.backend + "': expected mock or mujoco");
+  const bool on_loopback = args.backend == kLoopbackBackend;
+  const std::optional<sim::Backend> backend = on_loopback
+                                                  ? std::optional<sim::Backend>(sim::Backend::kMock)
+                                                  : sim::parse_backend(args.backend);
+  if (!backend) {
+    throw UsageError("--backend = '" + args.backend + "': expected mock, mujoco or " +
+                     kLoopbackBackend);
+  }
   if (!sim::backend_available(*backend)) {
     throw UsageError("--backend " + args.backend +
                      ": this build has no MuJoCo backend (install libmujoco-dev and libqhull-dev, "
                      "then reconfigure)");
+  }
+  if (on_loopback && !WRENCH_BALANCING_HAVE_LOOPBACK) {
+    throw UsageError(std::string("--backend ") + kLoopbackBackend +
+                     ": this build has no YuMi adapter or no fake controller (install "
+                     "libprotobuf-dev, protobuf-compiler, libcurl4-openssl-dev, "
+                     "libcpp-httplib-dev and libssl-dev, then reconfigure)");
+  }
+  if (on_loopback && !args.export_mjcf.empty()) {
+    throw UsageError(
+        "--export-mjcf needs --backend mujoco (the yumi-loopback backend has no MJCF "
+        "model)");
   }
   sim::EpisodeOptions options;
   options.duration = args.duration;
   const sim::RunConfiguration config = sim::configure(s);
   if (!args.export_mjcf.empty()) write_mjcf(args.export_mjcf, *backend, config.cell);
   pipeline::StandardPlanner planner(config.planner);
+#if WRENCH_BALANCING_HAVE_LOOPBACK
+  const sim::EpisodeResult ep = on_loopback ? loopback::run_loopback_episode(s, planner, options)
+                                            : sim::run_episode(s, planner, options, *backend);
+#else
   const sim::EpisodeResult ep = sim::run_episode(s, planner, options, *backend);
+#endif
 
   // The same limit the Balancer and the cell use (sim::configure).
   const double limit = config.cell.payload[0].max_force;
@@ -258,7 +289,9 @@ void setup_simulate(CLI::App& app) {
   app.add_option("--out", args->out_dir, "folder for trace.csv, top_view.svg, errors.svg")
       ->capture_default_str();
   app.add_option("--backend", args->backend,
-                 "simulated cell: mock (quasi-static, default) or mujoco (physics)")
+                 "simulated cell: mock (quasi-static, default), mujoco (physics) or "
+                 "yumi-loopback (the real YuMi adapter against a fake controller on 127.0.0.1, "
+                 "in wall time)")
       ->capture_default_str();
   app.add_option("--export-mjcf", args->export_mjcf,
                  "write the MuJoCo model (MJCF) of the scenario to this file (--backend mujoco)");
@@ -270,8 +303,8 @@ void setup_simulate(CLI::App& app) {
 
 const bool kSimulateRegistered = register_command(
     {"simulate",
-     "Run the whole system on the mock backend: estimate, optimise, plan, execute one arm at a "
-     "time, verify (the main job)",
+     "Run the whole system on a simulated cell (mock, MuJoCo, or the YuMi adapter on loopback): "
+     "estimate, optimise, plan, execute one arm at a time, verify (the main job)",
      setup_simulate});
 
 }  // namespace

@@ -46,6 +46,10 @@ const std::map<std::string, std::set<std::string>>& allowed_includes() {
     t["sim"] = {"core",    "model", "estimation", "optimization", "planning",
                 "motion",  "io",    "robot",      "urdf",         "pipeline",
                 "backend", "mock",  "mujoco",     "scenario",     "sim"};
+    // The yumi-loopback backend: the adapter against a fake controller run by the mock, as a
+    // simulated cell for sim's episode runner.
+    t["loopback"] = t["sim"];
+    t["loopback"].insert({"yumi", "loopback"});
     return t;
   }();
   return table;

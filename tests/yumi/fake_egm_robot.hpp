@@ -1,13 +1,8 @@
 #pragma once
-// A fake EGM robot controller for loopback tests: a UDP client that sends EgmRobot datagrams
+// A scripted EGM robot for the adapter's unit tests: a UDP client (loopback::UdpPeer, which the
+// physics-driven fake controller of src/loopback/ uses too) that sends EgmRobot datagrams
 // (hand-built wire bytes or protobuf-serialised) to the adapter's port and reads the EgmSensor
 // replies. Optionally streams every `period` on its own thread, like the controller at 250 Hz.
-
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <poll.h>
-#include <sys/socket.h>
-#include <unistd.h>
 
 #include <array>
 #include <atomic>
@@ -21,6 +16,7 @@
 #include <vector>
 
 #include "egm.pb.h"
+#include "loopback/udp_peer.hpp"
 #include "yumi/protobuf_wire.hpp"
 
 namespace wrench_balancing::yumi::test {
@@ -125,38 +121,17 @@ inline SensorReply parse_sensor_reply(const std::vector<std::uint8_t>& bytes) {
 
 class FakeEgmRobot {
  public:
-  explicit FakeEgmRobot(std::uint16_t target_port) {
-    fd_ = ::socket(AF_INET, SOCK_DGRAM, 0);
-    sockaddr_in local{};
-    local.sin_family = AF_INET;
-    local.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    if (fd_ < 0 || ::bind(fd_, reinterpret_cast<sockaddr*>(&local), sizeof(local)) != 0) {
-      throw std::runtime_error("FakeEgmRobot: cannot bind");
-    }
-    target_.sin_family = AF_INET;
-    target_.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    target_.sin_port = htons(target_port);
+  explicit FakeEgmRobot(std::uint16_t target_port) : peer_("FakeEgmRobot") {
+    peer_.set_destination(target_port);
   }
-  ~FakeEgmRobot() {
-    stop_streaming();
-    ::close(fd_);
-  }
+  ~FakeEgmRobot() { stop_streaming(); }
   FakeEgmRobot(const FakeEgmRobot&) = delete;
   FakeEgmRobot& operator=(const FakeEgmRobot&) = delete;
 
-  void send(const std::vector<std::uint8_t>& bytes) {
-    ::sendto(fd_, bytes.data(), bytes.size(), 0, reinterpret_cast<const sockaddr*>(&target_),
-             sizeof(target_));
-  }
+  void send(const std::vector<std::uint8_t>& bytes) { peer_.send(bytes); }
   /// Waits up to timeout_ms for one reply.
   std::optional<std::vector<std::uint8_t>> receive(int timeout_ms = 1000) {
-    pollfd p{fd_, POLLIN, 0};
-    if (::poll(&p, 1, timeout_ms) <= 0) return std::nullopt;
-    std::vector<std::uint8_t> buffer(4096);
-    const ssize_t n = ::recv(fd_, buffer.data(), buffer.size(), 0);
-    if (n < 0) return std::nullopt;
-    buffer.resize(static_cast<std::size_t>(n));
-    return buffer;
+    return peer_.receive(timeout_ms);
   }
   /// Sends and waits for the reply.
   std::optional<SensorReply> exchange(const std::vector<std::uint8_t>& bytes,
@@ -212,8 +187,7 @@ class FakeEgmRobot {
   }
 
  private:
-  int fd_ = -1;
-  sockaddr_in target_{};
+  loopback::UdpPeer peer_;
   std::atomic<bool> running_{false};
   std::thread thread_;
   std::mutex mutex_;

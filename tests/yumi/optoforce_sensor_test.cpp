@@ -5,7 +5,7 @@
 #include <chrono>
 #include <thread>
 
-#include "yumi/fake_optoforce.hpp"
+#include "loopback/fake_optoforce.hpp"
 #include "yumi/test_util.hpp"
 
 namespace wrench_balancing::yumi {
@@ -14,7 +14,7 @@ namespace {
 using robot::ReturnType;
 using robot::SampleStatus;
 
-OptoForceConfig loopback_config(const test::FakeOptoForce& daq) {
+OptoForceConfig loopback_config(const loopback::FakeOptoForce& daq) {
   OptoForceConfig c;
   c.sensor_address = "127.0.0.1";
   c.sensor_port = daq.port();
@@ -63,7 +63,7 @@ TEST(OptoForceSensor, DatagramsOfWholeRecordsOnlyAreAccepted) {
 }
 
 TEST(OptoForceSensor, StreamsScaledWrenchAfterStart) {
-  test::FakeOptoForce daq;
+  loopback::FakeOptoForce daq;
   // Fx 123456 counts = 12.3456 N, Fy -5000 = -0.5 N, Fz 98100 = 9.81 N at 10000 counts/N;
   // Tx 100000 = 1 N m, Ty -25000 = -0.25 N m, Tz 1 = 1e-5 N m at 100000 counts/N m.
   daq.stream(std::chrono::microseconds(0), {123456, -5000, 98100, 100000, -25000, 1});
@@ -120,7 +120,7 @@ TEST(OptoForceSensor, StreamsScaledWrenchAfterStart) {
 }
 
 TEST(OptoForceSensor, CustomScalesApply) {
-  test::FakeOptoForce daq;
+  loopback::FakeOptoForce daq;
   daq.stream(std::chrono::microseconds(0), {1000, 0, 0, 0, 0, -3000});
   OptoForceConfig c = loopback_config(daq);
   c.counts_per_newton = 1000000.0 / 1000.0;  // 1000 counts/N
@@ -135,7 +135,7 @@ TEST(OptoForceSensor, CustomScalesApply) {
 }
 
 TEST(OptoForceSensor, ResendsStartUntilDataFlows) {
-  test::FakeOptoForce daq(/*ignore_starts=*/2);
+  loopback::FakeOptoForce daq(/*ignore_starts=*/2);
   OptoForceConfig c = loopback_config(daq);
   c.start_resend_interval = 0.01;
   OptoForceSensor sensor(c);
@@ -146,7 +146,7 @@ TEST(OptoForceSensor, ResendsStartUntilDataFlows) {
 }
 
 TEST(OptoForceSensor, ActivationFailsClearlyWithoutData) {
-  test::FakeOptoForce daq(/*ignore_starts=*/1000000);
+  loopback::FakeOptoForce daq(/*ignore_starts=*/1000000);
   OptoForceConfig c = loopback_config(daq);
   c.activation_timeout = 0.05;
   c.start_resend_interval = 0.01;
@@ -172,14 +172,14 @@ class OptoForceStream : public ::testing::Test {
   }
   void send_and_wait(std::uint32_t seq, std::uint32_t status, std::int32_t fx) {
     const std::uint64_t seen = handled();
-    daq_.send(test::optoforce_record(seq, 0, status, {fx, 0, 0, 0, 0, 0}));
+    daq_.send(loopback::optoforce_record(seq, 0, status, {fx, 0, 0, 0, 0, 0}));
     ASSERT_TRUE(test::wait_until([&] { return handled() > seen; }));
   }
   std::uint64_t handled() const {
     const OptoForceStatus st = sensor_->status();
     return st.records_received + st.records_out_of_order + st.packets_invalid;
   }
-  test::FakeOptoForce daq_;
+  loopback::FakeOptoForce daq_;
   std::unique_ptr<OptoForceSensor> sensor_;
 };
 
@@ -213,7 +213,7 @@ TEST_F(OptoForceStream, GapsCountedAndOutOfOrderDropped) {
 }
 
 TEST_F(OptoForceStream, WrongSizeDatagramsAreInvalid) {
-  auto record = test::optoforce_record(11, 0, 0, {1, 2, 3, 4, 5, 6});
+  auto record = loopback::optoforce_record(11, 0, 0, {1, 2, 3, 4, 5, 6});
   record.pop_back();
   const std::uint64_t seen = handled();
   daq_.send(record);

@@ -16,9 +16,9 @@
 #include <wrench_balancing/yumi/optoforce_sensor.hpp>
 #include <wrench_balancing/yumi/yumi_gripper.hpp>
 
+#include "loopback/fake_optoforce.hpp"
+#include "loopback/fake_rws_server.hpp"
 #include "yumi/fake_egm_robot.hpp"
-#include "yumi/fake_optoforce.hpp"
-#include "yumi/fake_rws_server.hpp"
 #include "yumi/test_util.hpp"
 
 namespace {
@@ -66,7 +66,7 @@ TEST(RealTime, ReadWriteHoldAndRequestsDoNotAllocate) {
   ASSERT_TRUE(robot.exchange(test::wire_robot_packet(p)).has_value());
   ASSERT_EQ(arm.activate(), ReturnType::kOk);
 
-  test::FakeOptoForce daq;
+  loopback::FakeOptoForce daq;
   OptoForceConfig sc;
   sc.sensor_address = "127.0.0.1";
   sc.sensor_port = daq.port();
@@ -76,7 +76,7 @@ TEST(RealTime, ReadWriteHoldAndRequestsDoNotAllocate) {
   ASSERT_EQ(sensor.configure(), ReturnType::kOk);
   ASSERT_EQ(sensor.activate(), ReturnType::kOk);
 
-  test::FakeRws fake;
+  loopback::FakeRws fake;
   fake.set_signal("hand_ActualPosition_R", "10");
   YumiGripperConfig gc;
   gc.done_signal = "";  // no RAPID side here: complete right after the pulse

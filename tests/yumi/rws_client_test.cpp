@@ -5,7 +5,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
-#include "yumi/fake_rws_server.hpp"
+#include "loopback/fake_rws_server.hpp"
 
 namespace wrench_balancing::yumi {
 namespace {
@@ -33,7 +33,7 @@ int unused_port() {
 }
 
 TEST(RwsClient, DigestAuthenticatesAgainstAChallengingServerAndKeepsTheCookie) {
-  test::FakeRws fake;
+  loopback::FakeRws fake;
   RwsClient rws(config_for(fake.port()));
   const RwsResult r = rws.get_opmode();
   ASSERT_TRUE(r.ok) << r.message;
@@ -48,7 +48,7 @@ TEST(RwsClient, DigestAuthenticatesAgainstAChallengingServerAndKeepsTheCookie) {
 }
 
 TEST(RwsClient, WrongPasswordIsReportedAs401) {
-  test::FakeRws fake("Default User", "secret");
+  loopback::FakeRws fake("Default User", "secret");
   RwsClient rws(config_for(fake.port()));  // password "robotics"
   const RwsResult r = rws.get_opmode();
   EXPECT_FALSE(r.ok);
@@ -69,7 +69,7 @@ TEST(RwsClient, ConnectionRefusedNamesTheEndpoint) {
 }
 
 TEST(RwsClient, TimeoutIsReported) {
-  test::FakeRws fake;
+  loopback::FakeRws fake;
   fake.set_delay(std::chrono::milliseconds(400));
   RwsConfig c = config_for(fake.port());
   c.request_timeout = 0.1;
@@ -81,7 +81,7 @@ TEST(RwsClient, TimeoutIsReported) {
 }
 
 TEST(RwsClient, FormPostsAndHttpErrorsNameTheRequest) {
-  test::FakeRws fake;
+  loopback::FakeRws fake;
   RwsClient rws(config_for(fake.port()));
   ASSERT_TRUE(rws.set_motors(true).ok);
   ASSERT_TRUE(rws.reset_program_pointer().ok);
@@ -106,7 +106,7 @@ TEST(RwsClient, FormPostsAndHttpErrorsNameTheRequest) {
 }
 
 TEST(RwsClient, PulseWritesZeroReadsBackWritesOneReadsBack) {
-  test::FakeRws fake;
+  loopback::FakeRws fake;
   fake.set_signal("EGM_START_JOINT", "1");
   RwsClient rws(config_for(fake.port()));
   const RwsResult r = rws.pulse_signal("EGM_START_JOINT");
@@ -122,7 +122,7 @@ TEST(RwsClient, PulseWritesZeroReadsBackWritesOneReadsBack) {
 }
 
 TEST(RwsClient, PulseRetriesEachStepAndNamesTheFailingOne) {
-  test::FakeRws fake;
+  loopback::FakeRws fake;
   RwsConfig c = config_for(fake.port());
   c.pulse_retries = 3;
   RwsClient rws(c);
@@ -149,7 +149,7 @@ TEST(RwsClient, PulseRetriesEachStepAndNamesTheFailingOne) {
 }
 
 TEST(RwsClient, RapidSymbolsRoundTripUrlEncoded) {
-  test::FakeRws fake;
+  loopback::FakeRws fake;
   RwsClient rws(config_for(fake.port()));
   ASSERT_TRUE(rws.write_symbol("T_ROB_R", "WB_Gripper", "wb_grip_force", "12.5").ok);
   ASSERT_TRUE(rws.write_symbol("T_ROB_R", "WB_Gripper", "wb_target", "[1,2,3]").ok);

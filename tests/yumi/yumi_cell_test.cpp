@@ -2,9 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include "loopback/fake_optoforce.hpp"
+#include "loopback/fake_rws_server.hpp"
 #include "yumi/fake_egm_robot.hpp"
-#include "yumi/fake_optoforce.hpp"
-#include "yumi/fake_rws_server.hpp"
 #include "yumi/test_util.hpp"
 
 namespace wrench_balancing::yumi {
@@ -60,8 +60,8 @@ class YumiCellLoopback : public ::testing::Test {
     for (auto& r : robots_) r->stop_streaming();
   }
 
-  test::FakeRws fake_;
-  std::array<test::FakeOptoForce, 2> daq_;
+  loopback::FakeRws fake_;
+  std::array<loopback::FakeOptoForce, 2> daq_;
   std::unique_ptr<YumiCell> cell_;
   std::array<std::unique_ptr<test::FakeEgmRobot>, 2> robots_;
 };

@@ -4,7 +4,7 @@
 
 #include <limits>
 
-#include "yumi/fake_rws_server.hpp"
+#include "loopback/fake_rws_server.hpp"
 #include "yumi/test_util.hpp"
 
 namespace wrench_balancing::yumi {
@@ -15,7 +15,7 @@ using robot::ReturnType;
 
 // The RAPID side as the contract in docs/yumi.md describes it: a rising edge of a command
 // signal makes the task apply the force and set the done signal.
-void emulate_rapid(test::FakeRws& fake) {
+void emulate_rapid(loopback::FakeRws& fake) {
   fake.set_signal("WB_GRIP_DONE_R", "0");
   fake.set_signal("hand_ActualPosition_R", "12.5");
   fake.on_signal_set([&fake](const std::string& name, const std::string& value) {
@@ -25,7 +25,7 @@ void emulate_rapid(test::FakeRws& fake) {
   });
 }
 
-YumiGripperConfig config_for(const test::FakeRws& fake) {
+YumiGripperConfig config_for(const loopback::FakeRws& fake) {
   YumiGripperConfig c;
   c.rws.host = "127.0.0.1";
   c.rws.port = static_cast<std::uint16_t>(fake.port());
@@ -43,7 +43,7 @@ bool wait_idle(YumiGripper& g) {
 }
 
 TEST(YumiGripper, LifecycleMisuseAndBadForcesReturnError) {
-  test::FakeRws fake;
+  loopback::FakeRws fake;
   YumiGripper g(config_for(fake));
   robot::GripperState s;
   EXPECT_EQ(g.read(s), ReturnType::kError);
@@ -64,7 +64,7 @@ TEST(YumiGripper, LifecycleMisuseAndBadForcesReturnError) {
 }
 
 TEST(YumiGripper, GripCompletesAsynchronouslyOverRws) {
-  test::FakeRws fake;
+  loopback::FakeRws fake;
   emulate_rapid(fake);
   YumiGripper g(config_for(fake));
   ASSERT_EQ(g.configure(), ReturnType::kOk);
@@ -108,7 +108,7 @@ TEST(YumiGripper, GripCompletesAsynchronouslyOverRws) {
 }
 
 TEST(YumiGripper, FailingRwsCallPutsTheGripperInFaultWithAMessage) {
-  test::FakeRws fake;
+  loopback::FakeRws fake;
   emulate_rapid(fake);
   fake.fail("POST", "/rw/iosystem/signals/WB_SLIDE_R", 403);
   YumiGripper g(config_for(fake));
@@ -133,7 +133,7 @@ TEST(YumiGripper, FailingRwsCallPutsTheGripperInFaultWithAMessage) {
 }
 
 TEST(YumiGripper, MissingDoneSignalTimesOutIntoFault) {
-  test::FakeRws fake;
+  loopback::FakeRws fake;
   fake.set_signal("WB_GRIP_DONE_R", "0");
   fake.set_signal("hand_ActualPosition_R", "20");
   YumiGripperConfig c = config_for(fake);
@@ -162,7 +162,7 @@ TEST(YumiGripper, UnreachableControllerFailsActivation) {
 }
 
 TEST(YumiGripper, NewerRequestReplacesOneNotYetStarted) {
-  test::FakeRws fake;
+  loopback::FakeRws fake;
   emulate_rapid(fake);
   YumiGripper g(config_for(fake));
   ASSERT_EQ(g.configure(), ReturnType::kOk);

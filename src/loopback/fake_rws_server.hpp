@@ -2,12 +2,15 @@
 // A fake Robot Web Services 1.0 server on cpp-httplib (127.0.0.1, ephemeral port): it
 // challenges every unauthenticated request with 401 + WWW-Authenticate: Digest, verifies the
 // digest response (RFC 2617, qop=auth, MD5 from OpenSSL), hands out a session cookie, and keeps
-// opmode, I/O signals and RAPID symbols in maps. Failures and delays can be injected per path.
+// opmode, I/O signals and RAPID symbols in maps. Faults: an HTTP status per path or for every
+// request, a delay, refused credentials (401 to everything), garbage replies (200 with a body
+// that is not XHTML) and silence (requests are accepted but never answered).
 
 #include <httplib.h>
 #include <openssl/evp.h>
 
 #include <chrono>
+#include <condition_variable>
 #include <cstdio>
 #include <functional>
 #include <map>
@@ -18,7 +21,7 @@
 #include <thread>
 #include <vector>
 
-namespace wrench_balancing::yumi::test {
+namespace wrench_balancing::loopback {
 
 inline std::string md5_hex(const std::string& text) {
   unsigned char digest[EVP_MAX_MD_SIZE];
@@ -80,6 +83,11 @@ class FakeRws {
     while (!server_.is_running()) std::this_thread::sleep_for(std::chrono::microseconds(200));
   }
   ~FakeRws() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stopping_ = true;
+    }
+    released_.notify_all();
     server_.stop();
     thread_.join();
   }
@@ -115,9 +123,34 @@ class FakeRws {
     std::lock_guard<std::mutex> lock(mutex_);
     failures_[method + " " + path] = {status, times};
   }
+  /// Every authenticated request (-1: none) gets HTTP `status` (after the per-path failures).
+  void fail_all(int status) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    fail_all_ = status;
+  }
   void clear_failures() {
     std::lock_guard<std::mutex> lock(mutex_);
     failures_.clear();
+    fail_all_ = -1;
+  }
+  /// While on, no credentials are accepted: every request is answered 401 with a new challenge.
+  void refuse_credentials(bool on) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    refuse_credentials_ = on;
+  }
+  /// While on, every authenticated request is answered 200 with a body that is not XHTML.
+  void set_garbage(bool on) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    garbage_ = on;
+  }
+  /// While on, requests are read but never answered (until it is switched off or the server
+  /// stops): the client sees its own timeout.
+  void set_silent(bool on) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      silent_ = on;
+    }
+    released_.notify_all();
   }
   /// Every authenticated request waits this long before its answer.
   void set_delay(std::chrono::milliseconds d) {
@@ -138,6 +171,11 @@ class FakeRws {
     std::lock_guard<std::mutex> lock(mutex_);
     log_.clear();
   }
+  /// Requests held without an answer by set_silent().
+  int silenced() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return silenced_;
+  }
   int challenges() {
     std::lock_guard<std::mutex> lock(mutex_);
     return challenges_;
@@ -156,7 +194,11 @@ class FakeRws {
   static constexpr const char* kCookie = "-http-session-=1::http.session::fake";
 
   httplib::Server::HandlerResponse gate(const httplib::Request& req, httplib::Response& res) {
-    std::lock_guard<std::mutex> lock(mutex_);
+    std::unique_lock<std::mutex> lock(mutex_);
+    if (silent_) {
+      ++silenced_;
+      released_.wait(lock, [this] { return !silent_ || stopping_; });
+    }
     const std::string auth = req.get_header_value("Authorization");
     bool ok = false;
     if (auth.rfind("Digest ", 0) == 0) {
@@ -174,7 +216,7 @@ class FakeRws {
       ok = p["username"] == user_ && p["realm"] == kRealm && nonces_.count(p["nonce"]) &&
            p["response"] == expected;
     }
-    if (!ok) {
+    if (!ok || refuse_credentials_) {
       ++challenges_;
       const std::string nonce = md5_hex("nonce" + std::to_string(challenges_));
       nonces_.insert(nonce);
@@ -215,6 +257,16 @@ class FakeRws {
         if (f->second.second > 0) --f->second.second;
         res.status = f->second.first;
         res.set_content(span("msg", "injected failure"), "text/html");
+        return;
+      }
+      if (fail_all_ >= 0) {
+        res.status = fail_all_;
+        res.set_content(span("msg", "injected failure"), "text/html");
+        return;
+      }
+      if (garbage_) {
+        res.status = 200;
+        res.set_content("\x01\x7f<<garbage>> {not: xhtml", "application/xhtml+xml");
         return;
       }
       const std::string signals = "/rw/iosystem/signals/";
@@ -272,7 +324,13 @@ class FakeRws {
   std::function<void(const std::string&, const std::string&)> on_signal_;
   std::vector<std::string> log_;
   std::set<std::string> nonces_;
-  int challenges_ = 0, verified_ = 0, with_cookie_ = 0;
+  int challenges_ = 0, verified_ = 0, with_cookie_ = 0, silenced_ = 0;
+  int fail_all_ = -1;
+  bool refuse_credentials_ = false;
+  bool garbage_ = false;
+  bool silent_ = false;
+  bool stopping_ = false;
+  std::condition_variable released_;
 };
 
-}  // namespace wrench_balancing::yumi::test
+}  // namespace wrench_balancing::loopback
