@@ -151,6 +151,10 @@ if(TARGET wrench_balancing_yumi)
     wrench_balancing_sources(WB_LOOPBACK_SOURCES loopback)
     add_library(wrench_balancing_loopback STATIC ${WB_LOOPBACK_SOURCES})
     wrench_balancing_library_properties(wrench_balancing_loopback loopback)
+    # One translation unit: both files parse the same heavy headers (Eigen, the pipeline, the
+    # adapter); compiled together they are parsed once (CI time is short).
+    set_target_properties(wrench_balancing_loopback PROPERTIES
+      UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
     # src/ for the fakes' private headers ("loopback/fake_rws_server.hpp"), which the adapter's
     # tests share; the generated EGM messages, whose code lives in wrench_balancing_yumi.
     target_include_directories(wrench_balancing_loopback

@@ -21,6 +21,7 @@ void LoopbackCellOptions::validate() const {
   check(egm_feedback_timeout, "egm_feedback_timeout");
   check(rws_request_timeout, "rws_request_timeout");
   check(gripper_poll_interval, "gripper_poll_interval");
+  check(sensor_missing_after, "sensor_missing_after");
 }
 
 namespace {
@@ -35,6 +36,7 @@ yumi::YumiCellConfig adapter_config(const FakeYumiController& controller,
     c.arms[i].watchdog_timeout = o.egm_watchdog_timeout;
     c.arms[i].feedback_timeout = o.egm_feedback_timeout;
     c.grippers[i].poll_interval = o.gripper_poll_interval;
+    c.sensors[i].missing_after = o.sensor_missing_after;
   }
   return c;
 }

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -81,6 +82,42 @@ TEST(CliSimulate, TheDefaultDemoBalancesAndNoticesTheApple) {
     }
     EXPECT_GE(moved, 1u);
   }
+}
+
+// --backend yumi-loopback: the real YuMi adapter against the fake controller, in wall time. A
+// 1.5 s run (estimation only) prints the mock's JSON keys, says which backend ran it, and takes
+// about as long on the wall clock as on the cell's.
+TEST(CliSimulate, YumiLoopbackBackendPrintsTheMocksKeysInWallTime) {
+  const std::vector<std::string> args = {"simulate", "--json", "--no-files", "--duration", "1.5"};
+  std::vector<std::string> loopback_args = args;
+  loopback_args.insert(loopback_args.end(), {"--backend", "yumi-loopback"});
+  const auto loopback = run_cli(loopback_args);
+  if (loopback.exit_code == 2 && loopback.err.find("no YuMi adapter") != std::string::npos) {
+    GTEST_SKIP() << "this build has no yumi-loopback backend";
+  }
+  ASSERT_EQ(loopback.exit_code, 0) << loopback.err;
+  const auto mock = run_cli(args);
+  ASSERT_EQ(mock.exit_code, 0) << mock.err;
+  const auto l = nlohmann::json::parse(loopback.out);
+  const auto m = nlohmann::json::parse(mock.out);
+  std::vector<std::string> l_keys, m_keys;
+  for (const auto& item : l.items()) l_keys.push_back(item.key());
+  for (const auto& item : m.items()) m_keys.push_back(item.key());
+  EXPECT_EQ(l_keys, m_keys);
+  EXPECT_EQ(l.at("backend"), "yumi-loopback");
+  EXPECT_EQ(m.at("backend"), "mock");
+  const double simulated = l.at("simulated_time_s").get<double>();
+  EXPECT_NEAR(simulated, 1.5, 0.05);
+  EXPECT_NEAR(l.at("wall_time_ms").get<double>() * 1e-3, simulated, 0.3);
+  EXPECT_FALSE(l.at("dropped").get<bool>());
+}
+
+TEST(CliSimulate, AnUnknownBackendNamesTheChoices) {
+  const auto run = run_cli({"simulate", "--backend", "robot", "--no-files"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("--backend = 'robot': expected mock, mujoco or yumi-loopback"),
+            std::string::npos)
+      << run.err;
 }
 
 // --export-mjcf writes the MuJoCo backend's model: well-formed XML with the free tray body and

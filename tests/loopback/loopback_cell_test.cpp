@@ -17,11 +17,14 @@ TEST(LoopbackCell, BalancesTheCupThroughRealSocketsInWallTime) {
   EXPECT_EQ(cell.backend_name(), "yumi-loopback");
   EXPECT_TRUE(cell.controller().egm_running());  // EGM_START_JOINT was pulsed over RWS
   sim::EpisodeOptions options;
-  options.duration = 10.0;
+  // Done after about 9 s in the dev build; the limit leaves room for a sanitizer's slower ticks.
+  options.duration = 20.0;
   options.stop_when_done = true;
   const sim::EpisodeResult ep =
       sim::run_episode(cell, test::shared_planner(), test::balancer_options(config), options);
-  ASSERT_FALSE(ep.requests.empty()) << "no request finished in " << ep.simulated_time << " s";
+  ASSERT_FALSE(ep.requests.empty())
+      << "no request finished in " << ep.simulated_time
+      << " s; last event: " << (ep.events.empty() ? "none" : ep.events.back().detail);
   const pipeline::BalanceReport& r = ep.requests.front().report;
   EXPECT_EQ(ep.outcome, sim::EpisodeOutcome::kBalanced) << r.reason;
   EXPECT_FALSE(ep.dropped) << ep.final_truth.failure;
@@ -41,9 +44,11 @@ TEST(LoopbackCell, BalancesTheCupThroughRealSocketsInWallTime) {
     EXPECT_EQ(arm.packets_invalid, 0u);
     EXPECT_EQ(arm.rejected_commands, 0u);
     EXPECT_GE(cell.adapter().gripper(i).status().requests_completed, 2u) << "arm " << i;
-    // About one record per millisecond reached each sensor.
+    // Records reached each sensor: one per millisecond on an idle machine; a late controller
+    // thread sends only the newest sample of the steps it caught up (770 / s measured with three
+    // CPU hogs beside ctest -j2 on 2 cores).
     EXPECT_GT(static_cast<double>(cell.adapter().sensor(i).status().records_received),
-              800.0 * ep.simulated_time);
+              500.0 * ep.simulated_time);
   }
 }
 

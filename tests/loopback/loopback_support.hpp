@@ -18,10 +18,16 @@ inline backend::SimCellConfig cup_cell() {
   return config;
 }
 
+/// The Balancer's options for the cell, but for the safety monitor's stale-data ages: 150 ms
+/// instead of 50. Under ctest -j2 next to compile-heavy tests, a thread of a 2-core machine waits
+/// tens of ms for a CPU now and then, and the default would stop a move for a reason that is not
+/// the fault under test (measured: stale_wrench at a load average of 4.8).
 inline pipeline::BalancerOptions balancer_options(const backend::SimCellConfig& config) {
   pipeline::BalancerOptions options;
   options.tools = config.tools;
   options.tray_thickness = config.tray.thickness;
+  options.safety.max_wrench_age = 0.15;
+  options.safety.max_joint_state_age = 0.15;
   return options;
 }
 

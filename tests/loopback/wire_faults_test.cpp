@@ -84,6 +84,9 @@ class WireFault : public ::testing::Test {
         << "still " << to_string(balancer_->state());
     EXPECT_EQ(balancer_->report().outcome, pipeline::BalanceOutcome::kAborted);
     EXPECT_EQ(balancer_->report().reason, reason);
+    // Replies the adapter sent before the stop may still be on their way (or waiting for a
+    // controller thread that is late): watch from 50 ms on.
+    tick_for(0.05);
     cell_->controller().watch_motion();
     tick_for(0.3);
     const std::array<double, 2> travel = cell_->controller().reference_travel();
@@ -111,7 +114,7 @@ TEST_F(WireFault, DroppedEgmPacketsStopTheMoveAndHold) {
   ASSERT_GE(arm, 0);
   cell_->controller().set_egm_fault(arm, EgmWireFault::kDrop);
   expect_stop_and_hold(std::string(to_string(pipeline::SafetyRule::kStaleJointState)), 1.0);
-  robot::JointState js;
+  robot::JointState js;  // the arm's feedback is older than the adapter's feedback_timeout
   EXPECT_EQ(cell_->adapter().arm(arm).read(js), robot::ReturnType::kError);  // stale feedback
   EXPECT_GT(cell_->controller().egm_stats(arm).packets_withheld, 0u);
 }

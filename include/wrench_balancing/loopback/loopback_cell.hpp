@@ -34,6 +34,9 @@ struct LoopbackCellOptions {
   double rws_request_timeout = 0.5;
   /// YumiGripperConfig::poll_interval [s] (adapter default 0.02).
   double gripper_poll_interval = 0.005;
+  /// OptoForceConfig::missing_after [s] (adapter default 0.02): a DAQ thread that waits tens of
+  /// ms for a CPU is not a dropout.
+  double sensor_missing_after = 0.05;
 
   /// Throws std::invalid_argument naming the field (all positive and finite), and checks
   /// `controller`.
