@@ -140,8 +140,9 @@ endif()
 # wrench_balancing_loopback — the `yumi-loopback` backend: a fake YuMi controller on 127.0.0.1
 # (EGM, RWS with digest authentication, OptoForce DAQs) driven by the mock cell, and the real
 # adapter against it (docs/yumi.md). A test double and a CLI backend: static, not installed. Its
-# fake RWS server needs cpp-httplib and OpenSSL's MD5, which the adapter's tests use too.
-if(TARGET wrench_balancing_yumi)
+# fake RWS server needs cpp-httplib and OpenSSL's MD5, which the adapter's tests use too. Only
+# the tests and the command-line tool use it.
+if(TARGET wrench_balancing_yumi AND (WRENCH_BALANCING_BUILD_TESTS OR WRENCH_BALANCING_BUILD_CLI))
   find_package(PkgConfig QUIET)
   if(PkgConfig_FOUND)
     pkg_check_modules(WB_CPPHTTPLIB QUIET IMPORTED_TARGET cpp-httplib)

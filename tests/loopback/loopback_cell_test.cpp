@@ -13,6 +13,8 @@ namespace {
 
 TEST(LoopbackCell, BalancesTheCupThroughRealSocketsInWallTime) {
   const backend::SimCellConfig config = test::cup_cell();
+  // The planner first: the cell's clock starts with the cell, the episode's wall clock later.
+  pipeline::StandardPlanner& planner = test::shared_planner();
   LoopbackCell cell(config);
   EXPECT_EQ(cell.backend_name(), "yumi-loopback");
   EXPECT_TRUE(cell.controller().egm_running());  // EGM_START_JOINT was pulsed over RWS
@@ -21,7 +23,7 @@ TEST(LoopbackCell, BalancesTheCupThroughRealSocketsInWallTime) {
   options.duration = 20.0;
   options.stop_when_done = true;
   const sim::EpisodeResult ep =
-      sim::run_episode(cell, test::shared_planner(), test::balancer_options(config), options);
+      sim::run_episode(cell, planner, test::balancer_options(config), options);
   ASSERT_FALSE(ep.requests.empty())
       << "no request finished in " << ep.simulated_time
       << " s; last event: " << (ep.events.empty() ? "none" : ep.events.back().detail);
@@ -31,7 +33,7 @@ TEST(LoopbackCell, BalancesTheCupThroughRealSocketsInWallTime) {
   EXPECT_EQ(ep.backend, "yumi-loopback");
   // The truth improved: the cup's imbalance is mostly gone.
   EXPECT_LT(ep.final_truth.wrenches.tau_e.norm(), 0.5 * ep.initial_truth.wrenches.tau_e.norm());
-  // Wall time is the cell's time.
+  // Wall time is the cell's time (which also counts the adapter's activation).
   EXPECT_NEAR(ep.wall_time_ms * 1e-3, ep.simulated_time, 0.5);
   for (int i = 0; i < 2; ++i) {
     const EgmChannelStats st = cell.controller().egm_stats(i);

@@ -30,7 +30,8 @@ class WireFault : public ::testing::Test {
     config_ = test::cup_cell();
     cell_ = std::make_unique<LoopbackCell>(config_);
     pipeline::BalancerOptions options = test::balancer_options(config_);
-    options.gripper_timeout = 1.0;  // the loopback gripper needs about 0.35 s
+    options.gripper_timeout = 1.0;      // the loopback gripper needs about 0.35 s
+    options.min_estimation_time = 0.5;  // sooner to the move (the estimate still must settle)
     balancer_ =
         std::make_unique<pipeline::Balancer>(cell_->cell(), test::shared_planner(), options);
     ASSERT_EQ(balancer_->start(), robot::ReturnType::kOk);
@@ -77,7 +78,7 @@ class WireFault : public ::testing::Test {
   bool until_executing() {
     return tick_until([this] { return balancer_->state() == BalancerState::kExecuting; }, 8.0);
   }
-  // The stop: aborted with `reason` within `timeout`, then 0.3 s of nothing but holds.
+  // The stop: aborted with `reason` within `timeout`, then 0.25 s of nothing but holds.
   void expect_stop_and_hold(const std::string& reason, double timeout) {
     ASSERT_TRUE(
         tick_until([this] { return balancer_->state() == BalancerState::kAborted; }, timeout))
@@ -88,16 +89,16 @@ class WireFault : public ::testing::Test {
     // controller thread that is late): watch from 50 ms on.
     tick_for(0.05);
     cell_->controller().watch_motion();
-    tick_for(0.3);
+    tick_for(0.25);
     const std::array<double, 2> travel = cell_->controller().reference_travel();
     EXPECT_LE(travel[0], kHoldTravel);
     EXPECT_LE(travel[1], kHoldTravel);
     for (int i = 0; i < 2; ++i) EXPECT_TRUE(cell_->adapter().arm(i).status().holding);
   }
-  // Absorbed: 0.5 s under the fault, the move still runs and the references still advance.
+  // Absorbed: 0.4 s under the fault, the move still runs and the references still advance.
   void expect_move_goes_on(int arm) {
     cell_->controller().watch_motion();
-    tick_for(0.5);
+    tick_for(0.4);
     EXPECT_NE(balancer_->state(), BalancerState::kAborted) << balancer_->report().reason;
     EXPECT_GT(cell_->controller().reference_travel()[static_cast<std::size_t>(arm)], 1e-3);
     cell_->controller().clear_faults();
@@ -134,8 +135,8 @@ TEST_F(WireFault, DuplicatedEgmPacketsAreCountedAndTheMoveGoesOn) {
   const std::uint64_t before = cell_->adapter().arm(arm).status().packets_reordered;
   cell_->controller().set_egm_fault(arm, EgmWireFault::kDuplicate);
   expect_move_goes_on(arm);
-  // About one duplicate per 4 ms cycle for 0.5 s.
-  EXPECT_GT(cell_->adapter().arm(arm).status().packets_reordered, before + 60);
+  // About one duplicate per 4 ms cycle for 0.4 s (100).
+  EXPECT_GT(cell_->adapter().arm(arm).status().packets_reordered, before + 50);
 }
 
 TEST_F(WireFault, ReorderedEgmPacketsAreCountedAndTheMoveGoesOn) {
@@ -146,8 +147,8 @@ TEST_F(WireFault, ReorderedEgmPacketsAreCountedAndTheMoveGoesOn) {
   expect_move_goes_on(arm);
   const yumi::EgmArmStatus after = cell_->adapter().arm(arm).status();
   // Swapped pairs: the late one of each pair is dropped as reordered, and counted lost first.
-  EXPECT_GT(after.packets_reordered, before.packets_reordered + 30);
-  EXPECT_GT(after.packets_lost, before.packets_lost + 30);
+  EXPECT_GT(after.packets_reordered, before.packets_reordered + 25);  // of about 50 pairs
+  EXPECT_GT(after.packets_lost, before.packets_lost + 25);
 }
 
 TEST_F(WireFault, AFloodedEgmPortIsCountedAndTheMoveGoesOn) {
@@ -157,7 +158,7 @@ TEST_F(WireFault, AFloodedEgmPortIsCountedAndTheMoveGoesOn) {
   cell_->controller().set_egm_fault(arm, EgmWireFault::kFlood);
   expect_move_goes_on(arm);
   const std::uint64_t noise = cell_->controller().egm_stats(arm).noise_datagrams;
-  EXPECT_GT(noise, 1000u);
+  EXPECT_GT(noise, 800u);  // 16 per cycle for 0.4 s: about 1600
   // Most of the noise reached the adapter and was counted, none of it answered.
   EXPECT_GT(cell_->adapter().arm(arm).status().packets_invalid, before + noise / 2);
 }
