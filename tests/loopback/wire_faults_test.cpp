@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <iostream>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -63,20 +64,43 @@ class WireFault : public ::testing::Test {
   void tick_for(double seconds) {
     tick_until([] { return false; }, seconds);
   }
-  // Until an arm follows a trajectory; returns the moving arm (or fails the test with -1).
+  // Until an arm follows a trajectory; returns the moving arm (or fails the test with -1). The
+  // faults are the subject, not the planner: a request that ends without a move (under ASan, once
+  // in about 15 runs: "planner found no plan" for that estimate) is asked again, twice at most.
   int until_an_arm_moves() {
-    const bool moving = tick_until(
-        [this] {
-          return balancer_->state() == BalancerState::kExecuting &&
-                 balancer_->telemetry().moving_arm >= 0;
-        },
-        8.0);
-    EXPECT_TRUE(moving) << "no arm moved; state " << to_string(balancer_->state()) << ", "
-                        << balancer_->report().reason;
-    return moving ? balancer_->telemetry().moving_arm : -1;
+    const auto moving = [this] {
+      return balancer_->state() == BalancerState::kExecuting &&
+             balancer_->telemetry().moving_arm >= 0;
+    };
+    for (int attempt = 0; attempt < 3; ++attempt) {
+      const int done = balancer_->completed_requests();
+      tick_until([&] { return moving() || balancer_->completed_requests() > done; }, 8.0);
+      if (moving()) return balancer_->telemetry().moving_arm;
+      const pipeline::BalancePlan* plan = balancer_->last_plan();
+      std::cout << "request " << attempt + 1
+                << " ended without a move: " << balancer_->report().reason
+                << (plan ? "; " + plan->message : "") << "\n";
+      if (balancer_->state() != BalancerState::kIdle) break;
+      balancer_->request_balance();
+    }
+    ADD_FAILURE() << "no arm moved; state " << to_string(balancer_->state()) << ", "
+                  << balancer_->report().reason;
+    return -1;
   }
   bool until_executing() {
-    return tick_until([this] { return balancer_->state() == BalancerState::kExecuting; }, 8.0);
+    for (int attempt = 0; attempt < 3; ++attempt) {
+      const int done = balancer_->completed_requests();
+      tick_until(
+          [&] {
+            return balancer_->state() == BalancerState::kExecuting ||
+                   balancer_->completed_requests() > done;
+          },
+          8.0);
+      if (balancer_->state() == BalancerState::kExecuting) return true;
+      if (balancer_->state() != BalancerState::kIdle) return false;
+      balancer_->request_balance();
+    }
+    return false;
   }
   // The stop: aborted with `reason` within `timeout`, then 0.25 s of nothing but holds.
   void expect_stop_and_hold(const std::string& reason, double timeout) {
@@ -169,7 +193,12 @@ class RwsFault : public WireFault, public ::testing::WithParamInterface<RwsWireF
 TEST_P(RwsFault, DuringAGripperRequestStopsBeforeTheArmMovesAndHolds) {
   ASSERT_TRUE(until_executing()) << to_string(balancer_->state());
   cell_->controller().set_rws_fault(GetParam());
-  expect_stop_and_hold("gripper did not reach its force in time", 1.5);
+  // From the fault to the stop the arms hold too: the move waits for the gripper.
+  cell_->controller().watch_motion();
+  ASSERT_TRUE(tick_until([this] { return balancer_->state() == BalancerState::kAborted; }, 1.5));
+  EXPECT_LE(cell_->controller().reference_travel()[0], kHoldTravel);
+  EXPECT_LE(cell_->controller().reference_travel()[1], kHoldTravel);
+  expect_stop_and_hold("gripper did not reach its force in time", 0.0);
   if (GetParam() == RwsWireFault::kSilent) {
     EXPECT_GT(cell_->controller().rws_silenced(), 0);
   } else {
