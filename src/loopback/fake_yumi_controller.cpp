@@ -248,7 +248,9 @@ struct FakeYumiController::Impl {
       const auto now = Clock::now();
       if (next < now - 50 * period) next = now;  // after a long stall: no burst of catch-up steps
       std::this_thread::sleep_until(next);
+      const double late = std::chrono::duration<double>(Clock::now() - next).count();
       std::lock_guard<std::mutex> lock(physics);
+      max_lateness = std::max(max_lateness, late);
       drain_replies();
       mock.advance_to(yumi::steady_now() - t0);
       publish_sensors();
@@ -448,6 +450,7 @@ struct FakeYumiController::Impl {
   std::array<bool, 2> watch_started{false, false};
   std::array<robot::JointVector, 2> watch_q{};  // the first reference applied while watching
   std::array<double, 2> max_deviation{0.0, 0.0};
+  double max_lateness = 0.0;  // [s]
 };
 
 FakeYumiController::FakeYumiController(const backend::SimCellConfig& cell,
@@ -540,6 +543,11 @@ EgmChannelStats FakeYumiController::egm_stats(int arm) const {
 }
 
 bool FakeYumiController::egm_running() const { return impl_->egm_running; }
+
+double FakeYumiController::max_step_lateness() const {
+  std::lock_guard<std::mutex> lock(impl_->physics);
+  return impl_->max_lateness;
+}
 int FakeYumiController::rws_silenced() const { return impl_->rws.silenced(); }
 
 robot::Time FakeYumiController::now() const {

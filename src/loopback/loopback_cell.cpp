@@ -22,6 +22,7 @@ void LoopbackCellOptions::validate() const {
   check(rws_request_timeout, "rws_request_timeout");
   check(gripper_poll_interval, "gripper_poll_interval");
   check(sensor_missing_after, "sensor_missing_after");
+  check(stale_data_age, "stale_data_age");
 }
 
 namespace {
@@ -115,8 +116,11 @@ sim::EpisodeResult run_loopback_episode(const scenario::Scenario& s,
   const sim::RunConfiguration config = sim::configure(s);
   sim::EpisodeOptions o = options;
   if (!(o.duration > 0.0)) o.duration = config.duration;
+  pipeline::BalancerOptions balancer = config.balancer;
+  balancer.safety.max_wrench_age = cell_options.stale_data_age;
+  balancer.safety.max_joint_state_age = cell_options.stale_data_age;
   LoopbackCell cell(config.cell, cell_options);
-  sim::EpisodeResult result = sim::run_episode(cell, planner, config.balancer, o);
+  sim::EpisodeResult result = sim::run_episode(cell, planner, balancer, o);
   // The Balancer's clock is the steady clock: its times, moved to the cell's t = 0.
   const robot::Time origin = cell.steady_origin();
   for (sim::RequestRecord& r : result.requests) {

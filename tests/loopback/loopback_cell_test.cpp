@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <iostream>
 #include <stdexcept>
 
 #include "loopback/loopback_support.hpp"
@@ -24,6 +25,8 @@ TEST(LoopbackCell, BalancesTheCupThroughRealSocketsInWallTime) {
   options.stop_when_done = true;
   const sim::EpisodeResult ep =
       sim::run_episode(cell, planner, test::balancer_options(config), options);
+  std::cout << "physics thread at most " << 1e3 * cell.controller().max_step_lateness()
+            << " ms late\n";
   ASSERT_FALSE(ep.requests.empty())
       << "no request finished in " << ep.simulated_time
       << " s; last event: " << (ep.events.empty() ? "none" : ep.events.back().detail);

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include <wrench_balancing/backend/simulated_cell.hpp>
+#include <wrench_balancing/loopback/loopback_cell.hpp>
 #include <wrench_balancing/pipeline/balancer.hpp>
 #include <wrench_balancing/pipeline/standard_planner.hpp>
 
@@ -18,16 +19,17 @@ inline backend::SimCellConfig cup_cell() {
   return config;
 }
 
-/// The Balancer's options for the cell, but for the safety monitor's stale-data ages: 150 ms
-/// instead of 50. Under ctest -j2 next to compile-heavy tests, a thread of a 2-core machine waits
-/// tens of ms for a CPU now and then, and the default would stop a move for a reason that is not
-/// the fault under test (measured: stale_wrench at a load average of 4.8).
+/// The Balancer's options for the cell, with the safety monitor's stale-data ages that
+/// run_loopback_episode() uses (LoopbackCellOptions::stale_data_age, 150 ms instead of 50).
+/// Under ctest -j2 next to compile-heavy tests, a thread of a 2-core machine waits tens of ms for
+/// a CPU now and then, and the default would stop a move for a reason that is not the fault
+/// under test (measured: stale_wrench at a load average of 4.8).
 inline pipeline::BalancerOptions balancer_options(const backend::SimCellConfig& config) {
   pipeline::BalancerOptions options;
   options.tools = config.tools;
   options.tray_thickness = config.tray.thickness;
-  options.safety.max_wrench_age = 0.15;
-  options.safety.max_joint_state_age = 0.15;
+  options.safety.max_wrench_age = LoopbackCellOptions().stale_data_age;
+  options.safety.max_joint_state_age = LoopbackCellOptions().stale_data_age;
   return options;
 }
 

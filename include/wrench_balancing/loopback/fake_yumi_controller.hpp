@@ -122,6 +122,9 @@ class FakeYumiController {
   EgmChannelStats egm_stats(int arm) const;
   /// Whether the RAPID-side EGM session runs (between EGM_START_JOINT and EGM_STOP).
   bool egm_running() const;
+  /// The latest the physics thread woke up after its scheduled step, since start() [s]: how
+  /// long the machine kept it from a CPU at worst.
+  double max_step_lateness() const;
   /// RWS requests held unanswered by kSilent so far.
   int rws_silenced() const;
 

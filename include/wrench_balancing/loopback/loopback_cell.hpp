@@ -34,9 +34,16 @@ struct LoopbackCellOptions {
   double rws_request_timeout = 0.5;
   /// YumiGripperConfig::poll_interval [s] (adapter default 0.02).
   double gripper_poll_interval = 0.005;
-  /// OptoForceConfig::missing_after [s] (adapter default 0.02): a DAQ thread that waits tens of
-  /// ms for a CPU is not a dropout.
-  double sensor_missing_after = 0.05;
+  /// OptoForceConfig::missing_after [s] (adapter default 0.02): a DAQ thread that waits for a
+  /// CPU is not a dropout. As long as stale_data_age: a sample read as missing stops a move at
+  /// once, so a shorter value would undercut that age (measured: the physics thread 114 ms late
+  /// at a load average of 5.1, which ended a test run with stale_wrench at 50 ms).
+  double sensor_missing_after = 0.15;
+  /// run_loopback_episode() gives the Balancer's safety monitor this much age before a wrench
+  /// or a joint state is stale [s] (SafetyLimits default 0.05): on a shared PC without real-time
+  /// scheduling a thread now and then waits that long for a CPU (measured: a demo stopped with
+  /// stale_wrench at a load average of 4.6 with the default).
+  double stale_data_age = 0.15;
 
   /// Throws std::invalid_argument naming the field (all positive and finite), and checks
   /// `controller`.
