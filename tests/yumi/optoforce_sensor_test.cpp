@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
-#include "yumi/fake_optoforce.hpp"
+#include <chrono>
+#include <thread>
+
+#include "loopback/fake_optoforce.hpp"
 #include "yumi/test_util.hpp"
 
 namespace wrench_balancing::yumi {
@@ -11,7 +14,7 @@ namespace {
 using robot::ReturnType;
 using robot::SampleStatus;
 
-OptoForceConfig loopback_config(const test::FakeOptoForce& daq) {
+OptoForceConfig loopback_config(const loopback::FakeOptoForce& daq) {
   OptoForceConfig c;
   c.sensor_address = "127.0.0.1";
   c.sensor_port = daq.port();
@@ -60,7 +63,7 @@ TEST(OptoForceSensor, DatagramsOfWholeRecordsOnlyAreAccepted) {
 }
 
 TEST(OptoForceSensor, StreamsScaledWrenchAfterStart) {
-  test::FakeOptoForce daq;
+  loopback::FakeOptoForce daq;
   // Fx 123456 counts = 12.3456 N, Fy -5000 = -0.5 N, Fz 98100 = 9.81 N at 10000 counts/N;
   // Tx 100000 = 1 N m, Ty -25000 = -0.25 N m, Tz 1 = 1e-5 N m at 100000 counts/N m.
   daq.stream(std::chrono::microseconds(0), {123456, -5000, 98100, 100000, -25000, 1});
@@ -96,8 +99,15 @@ TEST(OptoForceSensor, StreamsScaledWrenchAfterStart) {
   EXPECT_NEAR(s.F_S.torque().x(), 1.0, 1e-12);
   EXPECT_NEAR(s.F_S.torque().y(), -0.25, 1e-12);
   EXPECT_NEAR(s.F_S.torque().z(), 1e-5, 1e-15);
-  // Nothing new since: kMissing, with the previous values and stamp.
+  // Nothing new since: the same record, its stamp and sequence say it is not new...
   robot::WrenchSample again;
+  ASSERT_EQ(sensor.read(again), ReturnType::kOk);
+  EXPECT_EQ(again.status, SampleStatus::kOk);
+  EXPECT_EQ(again.sequence, 1u);
+  EXPECT_EQ(again.stamp, s.stamp);
+  EXPECT_EQ(again.F_S.force(), s.F_S.force());
+  // ... and once nothing has come for missing_after, kMissing, with the previous values.
+  std::this_thread::sleep_for(std::chrono::duration<double>(1.5 * c.missing_after));
   ASSERT_EQ(sensor.read(again), ReturnType::kOk);
   EXPECT_EQ(again.status, SampleStatus::kMissing);
   EXPECT_EQ(again.sequence, 1u);
@@ -110,7 +120,7 @@ TEST(OptoForceSensor, StreamsScaledWrenchAfterStart) {
 }
 
 TEST(OptoForceSensor, CustomScalesApply) {
-  test::FakeOptoForce daq;
+  loopback::FakeOptoForce daq;
   daq.stream(std::chrono::microseconds(0), {1000, 0, 0, 0, 0, -3000});
   OptoForceConfig c = loopback_config(daq);
   c.counts_per_newton = 1000000.0 / 1000.0;  // 1000 counts/N
@@ -125,7 +135,7 @@ TEST(OptoForceSensor, CustomScalesApply) {
 }
 
 TEST(OptoForceSensor, ResendsStartUntilDataFlows) {
-  test::FakeOptoForce daq(/*ignore_starts=*/2);
+  loopback::FakeOptoForce daq(/*ignore_starts=*/2);
   OptoForceConfig c = loopback_config(daq);
   c.start_resend_interval = 0.01;
   OptoForceSensor sensor(c);
@@ -136,7 +146,7 @@ TEST(OptoForceSensor, ResendsStartUntilDataFlows) {
 }
 
 TEST(OptoForceSensor, ActivationFailsClearlyWithoutData) {
-  test::FakeOptoForce daq(/*ignore_starts=*/1000000);
+  loopback::FakeOptoForce daq(/*ignore_starts=*/1000000);
   OptoForceConfig c = loopback_config(daq);
   c.activation_timeout = 0.05;
   c.start_resend_interval = 0.01;
@@ -162,14 +172,14 @@ class OptoForceStream : public ::testing::Test {
   }
   void send_and_wait(std::uint32_t seq, std::uint32_t status, std::int32_t fx) {
     const std::uint64_t seen = handled();
-    daq_.send(test::optoforce_record(seq, 0, status, {fx, 0, 0, 0, 0, 0}));
+    daq_.send(loopback::optoforce_record(seq, 0, status, {fx, 0, 0, 0, 0, 0}));
     ASSERT_TRUE(test::wait_until([&] { return handled() > seen; }));
   }
   std::uint64_t handled() const {
     const OptoForceStatus st = sensor_->status();
     return st.records_received + st.records_out_of_order + st.packets_invalid;
   }
-  test::FakeOptoForce daq_;
+  loopback::FakeOptoForce daq_;
   std::unique_ptr<OptoForceSensor> sensor_;
 };
 
@@ -203,13 +213,15 @@ TEST_F(OptoForceStream, GapsCountedAndOutOfOrderDropped) {
 }
 
 TEST_F(OptoForceStream, WrongSizeDatagramsAreInvalid) {
-  auto record = test::optoforce_record(11, 0, 0, {1, 2, 3, 4, 5, 6});
+  auto record = loopback::optoforce_record(11, 0, 0, {1, 2, 3, 4, 5, 6});
   record.pop_back();
   const std::uint64_t seen = handled();
   daq_.send(record);
   daq_.send({1, 2, 3});
   ASSERT_TRUE(test::wait_until([&] { return handled() == seen + 2; }));
   EXPECT_EQ(sensor_->status().packets_invalid, 2u);
+  // Invalid datagrams are no records: after missing_after without one, the sample is missing.
+  std::this_thread::sleep_for(std::chrono::duration<double>(1.5 * OptoForceConfig().missing_after));
   robot::WrenchSample s;
   ASSERT_EQ(sensor_->read(s), ReturnType::kOk);
   EXPECT_EQ(s.status, SampleStatus::kMissing);
@@ -228,6 +240,14 @@ TEST(OptoForceSensor, RejectsBadConfiguration) {
   c = OptoForceConfig{};
   c.counts_per_newton = 0.0;
   EXPECT_THROW(OptoForceSensor{c}, std::invalid_argument);
+  c = OptoForceConfig{};
+  c.missing_after = 0.0;
+  try {
+    OptoForceSensor s(c);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("missing_after = 0"), std::string::npos) << e.what();
+  }
   c = OptoForceConfig{};
   c.sensor_address = "sensor.local";
   EXPECT_THROW(OptoForceSensor{c}, std::invalid_argument);
