@@ -669,6 +669,11 @@ void Balancer::do_executing(Time now) {
     // The request was sent last tick at the earliest: done when the gripper reports it.
     const robot::GripperState& g = grippers_[k(arm)];
     done = elapsed > 0.0 && !g.busy && std::abs(g.force - s.grip_force) < 1e-6;
+    // A gripper that says its request failed (RWS refused it, say) is not waited for.
+    if (!done && elapsed > 0.0 && !g.busy && g.mode == robot::GripperMode::kFault) {
+      abort("gripper reported a fault", arm, elapsed, now);
+      return;
+    }
     if (!done && elapsed > options_.gripper_timeout) {
       abort("gripper did not reach its force in time", arm, elapsed, now);
       return;

@@ -198,7 +198,9 @@ TEST_P(RwsFault, DuringAGripperRequestStopsBeforeTheArmMovesAndHolds) {
   ASSERT_TRUE(tick_until([this] { return balancer_->state() == BalancerState::kAborted; }, 1.5));
   EXPECT_LE(cell_->controller().reference_travel()[0], kHoldTravel);
   EXPECT_LE(cell_->controller().reference_travel()[1], kHoldTravel);
-  expect_stop_and_hold("gripper did not reach its force in time", 0.0);
+  // The adapter reports the failed request (for a silent controller: at its RWS timeout) and
+  // the Balancer stops at once rather than at its gripper_timeout.
+  expect_stop_and_hold("gripper reported a fault", 0.0);
   if (GetParam() == RwsWireFault::kSilent) {
     EXPECT_GT(cell_->controller().rws_silenced(), 0);
   } else {
