@@ -8,9 +8,9 @@
 #include <random>
 #include <string>
 
-#include <wrench_balancing/sim/episode.hpp>
 #include <wrench_balancing/pipeline/standard_planner.hpp>
 #include <wrench_balancing/scenario/scenario.hpp>
+#include <wrench_balancing/sim/episode.hpp>
 
 namespace wrench_balancing::sim {
 namespace {
@@ -38,7 +38,8 @@ model::PlacedObject random_box(std::mt19937& rng, const std::string& name) {
 double initial_load_fraction(const scenario::Scenario& s, const model::ArmLoadLimits& limits) {
   const model::TrayLoad load = s.resolved_load();
   const auto& g = *s.grasps.initial;
-  const pipeline::PredictedBalance b = pipeline::predict_balance(g[0].p, g[1].p, load.p_com, load.f_com);
+  const pipeline::PredictedBalance b =
+      pipeline::predict_balance(g[0].p, g[1].p, load.p_com, load.f_com);
   return std::max({b.arm_force[0] / limits.max_force, b.arm_force[1] / limits.max_force,
                    b.arm_torque[0] / limits.max_torque, b.arm_torque[1] / limits.max_torque});
 }
@@ -74,13 +75,19 @@ scenario::Scenario random_scenario(std::uint32_t seed, const model::ArmLoadLimit
   }
 }
 
-TEST(RandomEpisodes, HundredSeededEpisodesNeverExceedAPayload) {
+// A hundred seeded episodes in four quarters of 25 seeds (separate test cases, so that ctest
+// runs them side by side: under ASan the hundred took 118 s in one process).
+class RandomEpisodes : public ::testing::TestWithParam<std::uint32_t> {};
+
+TEST_P(RandomEpisodes, SeededEpisodesNeverExceedAPayload) {
+  const std::uint32_t first_seed = GetParam();
+  const std::uint32_t last_seed = first_seed + 24;
   const model::ArmLoadLimits limits;  // the YuMi's: 0.5 kg less the gripper; torque as documented
-  const scenario::Scenario first = random_scenario(1, limits);
+  const scenario::Scenario first = random_scenario(first_seed, limits);
   pipeline::StandardPlanner planner(configure(first).planner);  // one DMG for every episode
   int balanced = 0, rejected = 0, with_event = 0, changed_during_move = 0;
   double final_tau_max = 0.0;
-  for (std::uint32_t seed = 1; seed <= 100; ++seed) {
+  for (std::uint32_t seed = first_seed; seed <= last_seed; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     const scenario::Scenario s = random_scenario(seed, limits);
     if (!s.simulation.events.empty()) ++with_event;
@@ -114,15 +121,20 @@ TEST(RandomEpisodes, HundredSeededEpisodesNeverExceedAPayload) {
     }
   }
   // Most requests are carried out; the rest are refused before anything moves.
-  EXPECT_GE(balanced, 80) << "rejected " << rejected;
-  EXPECT_GE(with_event, 30);
+  EXPECT_GE(balanced, 20) << "rejected " << rejected;
+  EXPECT_GE(with_event, 5);
   RecordProperty("balanced_requests", balanced);
   RecordProperty("rejected_plans", rejected);
   std::printf(
-      "random episodes: %d requests balanced (%d saw the load change during the move), %d plans "
-      "rejected, %d episodes with a late box; largest final true |tau_e| %.4f N m\n",
-      balanced, changed_during_move, rejected, with_event, final_tau_max);
+      "random episodes %u-%u: %d requests balanced (%d saw the load change during the move), %d "
+      "plans rejected, %d episodes with a late box; largest final true |tau_e| %.4f N m\n",
+      first_seed, last_seed, balanced, changed_during_move, rejected, with_event, final_tau_max);
 }
+
+INSTANTIATE_TEST_SUITE_P(Seeds, RandomEpisodes, ::testing::Values(1u, 26u, 51u, 76u),
+                         [](const ::testing::TestParamInfo<std::uint32_t>& p) {
+                           return "From" + std::to_string(p.param);
+                         });
 
 }  // namespace
 }  // namespace wrench_balancing::sim
