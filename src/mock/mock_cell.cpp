@@ -254,16 +254,14 @@ struct MockCell::Impl {
   }
 
   // Collisions, measured with the physical gripper: each gripper's finger body and palm (the
-  // fingertips tip_beyond_tcp past its contact point) against every object and against the other
-  // gripper. Counted once per contact episode; a collision does not stop the run (the report and
-  // the JSON say it happened).
+  // footprint of model/gripper.hpp's geometry, the fingertips tip_beyond_tcp past the contact
+  // point) against every object and against the other gripper. Counted once per contact episode;
+  // a collision does not stop the run (the report and the JSON say it happened).
   void check_collisions() {
     std::array<std::array<model::Polygon2, 2>, 2> body;
     for (int i = 0; i < 2; ++i) {
       const auto& c = truth.contacts[idx(i)];
-      const Vector2 u(std::cos(c.theta), std::sin(c.theta));
-      body[idx(i)] = planning::gripper_footprint(
-          config.gripper, c.p_T + config.gripper.tip_beyond_tcp * u, c.theta);
+      body[idx(i)] = planning::gripper_footprint(config.gripper, c.p_T, c.theta);
     }
     auto touches = [](const std::array<model::Polygon2, 2>& a, const model::Polygon2& b) {
       return a[0].intersects(b) || a[1].intersects(b);

@@ -101,6 +101,10 @@ void MultiStartOptions::validate() const {
   if (initial && (!initial->p1.allFinite() || !initial->p2.allFinite())) {
     throw_invalid_argument("MultiStartOptions", "initial", "NaN/Inf", "must be finite");
   }
+  if (!(tie_tolerance >= 0.0) || !std::isfinite(tie_tolerance)) {
+    throw_invalid_argument("MultiStartOptions", "tie_tolerance", tie_tolerance,
+                           "must be non-negative and finite");
+  }
 }
 
 void CertificationOptions::validate() const {
@@ -405,9 +409,15 @@ BalancingResult solve_global(const BalancingProblem& problem, const MultiStartOp
   const auto& pieces2 = problem.region2.pieces();
 
   BalancingResult best;
-  bool have = false;
   double best_cost = std::numeric_limits<double>::infinity();
   int evaluations = 0, starts = 0;
+  // Every start's answer; the winner is chosen after all of them (ties: nearest `initial`).
+  struct Answer {
+    LocalOutcome local;
+    double cost;
+    std::size_t piece1, piece2;
+  };
+  std::vector<Answer> answers;
   std::vector<GraspPair> start_list;
   for (std::size_t i = 0; i < pieces1.size(); ++i) {
     for (std::size_t j = 0; j < pieces2.size(); ++j) {
@@ -438,17 +448,32 @@ BalancingResult solve_global(const BalancingProblem& problem, const MultiStartOp
         evaluations += local.evaluations;
         ++starts;
         const double c = cost(local.answer.p1, local.answer.p2);
-        if (!have || c < best_cost) {
-          have = true;
-          best_cost = c;
-          best.status = local.status;
-          best.p1 = local.answer.p1;
-          best.p2 = local.answer.p2;
-          best.piece1 = i;
-          best.piece2 = j;
-        }
+        best_cost = std::min(best_cost, c);
+        answers.push_back({local, c, i, j});
       }
     }
+  }
+  const Answer* chosen = nullptr;
+  double chosen_move = std::numeric_limits<double>::infinity();
+  for (const Answer& a : answers) {
+    if (multistart.initial) {
+      if (!(a.cost <= best_cost + multistart.tie_tolerance)) continue;
+      const double move = (a.local.answer.p1 - multistart.initial->p1).norm() +
+                          (a.local.answer.p2 - multistart.initial->p2).norm();
+      if (move < chosen_move) {
+        chosen_move = move;
+        chosen = &a;
+      }
+    } else if (chosen == nullptr || a.cost < chosen->cost) {
+      chosen = &a;  // the first answer of the lowest cost, as without ties
+    }
+  }
+  if (chosen != nullptr) {
+    best.status = chosen->local.status;
+    best.p1 = chosen->local.answer.p1;
+    best.p2 = chosen->local.answer.p2;
+    best.piece1 = chosen->piece1;
+    best.piece2 = chosen->piece2;
   }
   best.evaluations = evaluations;
   best.starts = starts;

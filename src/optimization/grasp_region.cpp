@@ -297,7 +297,7 @@ std::vector<model::Polygon2> without_pieces(const std::vector<model::Polygon2>& 
 GraspRegions side_regions(const model::TrayModel& tray, const model::GripperModel& gripper,
                           double min_depth, double max_depth,
                           const std::vector<std::size_t>& exclude_edges) {
-  if (max_depth <= 0.0) max_depth = gripper.finger_length;
+  if (max_depth <= 0.0) max_depth = gripper.max_grasp_depth();
   const std::vector<model::Polygon2> band =
       without_pieces(edge_band_pieces(tray.outline, min_depth, max_depth), exclude_edges);
   GraspRegions regions;

@@ -180,14 +180,14 @@ void DexterousManipulationGraph::build_nodes() {
   const auto K = static_cast<std::uint32_t>(options_.angle_samples);
   std::vector<char> feasible(K);
   point_begin_.assign(nx_ * ny_ + 1, 0);
-  const double reach_limit = geometry_.gripper.finger_length * (1.0 + 1e-9) + 1e-12;
+  const double reach_limit = geometry_.gripper.max_grasp_depth() * (1.0 + 1e-9) + 1e-12;
   for (std::size_t j = 0; j < ny_; ++j) {
     for (std::size_t i = 0; i < nx_; ++i) {
       const std::size_t g = j * nx_ + i;
       point_begin_[g] = static_cast<std::uint32_t>(nodes_.size());
       const Vector2 p = grid_position(i, j);
       if (!contact_on_tray(p)) continue;
-      // Deeper than the fingers reach: the palm's front edge (at p - finger_length u) lies
+      // Deeper than the fingers reach: the palm's front edge (at p - max_grasp_depth() u) lies
       // inside the outline for every angle, so no angle fits (skips the interior's tests).
       if (geometry_.tray.outline.distance_to_boundary(p) > reach_limit) continue;
       for (std::uint32_t k = 0; k < K; ++k) {
@@ -415,7 +415,7 @@ std::vector<model::Polygon2> graspable_band_pieces(const model::TrayModel& tray,
   gripper.validate();
   const model::Polygon2& outline = tray.outline;
   const std::size_t n = outline.size();
-  const double depth = gripper.finger_length;
+  const double depth = gripper.max_grasp_depth();
   std::vector<model::Polygon2> pieces;
   // Inward unit normals of the edges (counter-clockwise polygon: edge direction turned left).
   std::vector<Vector2> inward(n);

@@ -22,8 +22,9 @@ PreparedPolygon::PreparedPolygon(model::Polygon2 p)
 std::array<model::Polygon2, 2> gripper_footprint(const model::GripperModel& g, const Vector2& p,
                                                  double theta, double clearance) {
   const Vector2 u(std::cos(theta), std::sin(theta));
-  const Vector2 finger_centre = p - 0.5 * g.finger_length * u;
-  const Vector2 palm_centre = p - (g.finger_length + 0.5 * g.palm_length) * u;
+  // The same rectangles as finger_shape() and palm_shape() (model/gripper.hpp's geometry).
+  const Vector2 finger_centre = p + (g.tip_beyond_tcp - 0.5 * g.finger_length) * u;
+  const Vector2 palm_centre = p - (g.max_grasp_depth() + 0.5 * g.palm_length) * u;
   return {model::Polygon2::oriented_rectangle(finger_centre, g.finger_length + 2.0 * clearance,
                                               g.finger_width + 2.0 * clearance, theta,
                                               "gripper finger footprint"),

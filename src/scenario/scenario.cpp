@@ -802,7 +802,8 @@ optimization::GraspRegions Scenario::grasp_regions() const {
       return optimization::side_regions(tray, gripper, r.band_min_depth, r.band_max_depth,
                                         r.exclude_edges);
     case RegionPreset::kEdgeBand: {
-      const double max_depth = r.band_max_depth > 0.0 ? r.band_max_depth : gripper.finger_length;
+      const double max_depth =
+          r.band_max_depth > 0.0 ? r.band_max_depth : gripper.max_grasp_depth();
       const auto pieces = optimization::without_pieces(
           optimization::edge_band_pieces(tray.outline, r.band_min_depth, max_depth),
           r.exclude_edges);

@@ -99,9 +99,43 @@ TEST(BalancingSolver, SideRegionsKeepEachGraspOnItsSide) {
     expect_feasible(problem, r);
     EXPECT_LE(r.p1.x(), 1e-9);
     EXPECT_GE(r.p2.x(), -1e-9);
-    // In the band: within the finger length of the outline's edge.
-    EXPECT_LE(-tray.outline.signed_distance(r.p1), 0.052 + 1e-9);
-    EXPECT_LE(-tray.outline.signed_distance(r.p2), 0.052 + 1e-9);
+    // In the band: no deeper than the finger joints (52 mm fingers, tips 6 mm beyond the TCP).
+    EXPECT_LE(-tray.outline.signed_distance(r.p1), 0.046 + 1e-9);
+    EXPECT_LE(-tray.outline.signed_distance(r.p2), 0.046 + 1e-9);
+  }
+}
+
+TEST(BalancingSolver, AmongEqualOptimaTheNearestToTheCurrentGraspsWins) {
+  // With the COM at the tray's centre every pair p2 = -p1 zeroes eq. (10)'s force and torque
+  // terms: a continuum of optima. Started 1 cm off one of them (p2 moved along its edge), every
+  // optimum is at least |delta| = 1 cm of grasp motion away (the midpoint must move by delta / 2)
+  // and some are within it; the answer must be one of those near ones, not an optimum across the
+  // tray.
+  const model::TrayModel tray = model::TrayModel::paper_tray();
+  const GraspRegions regions = side_regions(tray, model::GripperModel::yumi_smart_gripper());
+  BalancingProblem problem;
+  problem.p_com = Vector3::Zero();
+  problem.weights.alpha = 10.0;
+  problem.weights.beta = 100.0;
+  problem.region1 = regions.region1;
+  problem.region2 = regions.region2;
+  struct Case {
+    Vector2 p1, delta;  // delta: along the edge p2 = -p1 lies on
+  };
+  const std::vector<Case> cases = {{Vector2(-0.13, 0.03), Vector2(0.0, 0.01)},
+                                   {Vector2(-0.13, -0.05), Vector2(0.0, -0.01)},
+                                   {Vector2(-0.08, 0.08), Vector2(0.01, 0.0)},
+                                   {Vector2(-0.06, -0.085), Vector2(-0.01, 0.0)},
+                                   {Vector2(-0.14, 0.0), Vector2(0.0, 0.01)}};
+  for (const Case& c : cases) {
+    SCOPED_TRACE(testing::Message() << "p1 = " << c.p1.transpose());
+    MultiStartOptions multistart;
+    multistart.initial = GraspPair{c.p1, -c.p1 + c.delta};
+    const BalancingResult r = solve_global(problem, multistart);
+    expect_feasible(problem, r);
+    EXPECT_LT(r.cost, 1e-8);
+    const double move = (r.p1 - c.p1).norm() + (r.p2 - (-c.p1 + c.delta)).norm();
+    EXPECT_LT(move, 0.02);
   }
 }
 

@@ -34,18 +34,20 @@ TEST(Dmg, NodesFormABandNoDeeperThanTheFingerReaches) {
   const model::TrayModel tray = model::TrayModel::paper_tray();
   ASSERT_GT(dmg.num_nodes(), 300u);
   double max_depth = 0.0;
+  // The palm's front (the finger joints) lies finger_length - tip_beyond_tcp behind the contact.
+  const double reach = kGripper.finger_length - kGripper.tip_beyond_tcp;
   for (const DmgNode& n : dmg.nodes()) max_depth = std::max(max_depth, depth(tray, n.p));
-  EXPECT_LE(max_depth, kGripper.finger_length);
-  EXPECT_GT(max_depth, kGripper.finger_length - dmg.options().resolution);
+  EXPECT_LE(max_depth, reach);
+  EXPECT_GT(max_depth, reach - dmg.options().resolution);
   // Every grid point shallower than the reach has a node (straight approach fits).
   for (std::size_t j = 0; j < dmg.grid_ny(); ++j) {
     for (std::size_t i = 0; i < dmg.grid_nx(); ++i) {
       const Vector2 p = dmg.grid_position(i, j);
       const auto [first, last] = dmg.nodes_at_grid_point(j * dmg.grid_nx() + i);
-      if (depth(tray, p) < kGripper.finger_length - 1e-3) {
+      if (depth(tray, p) < reach - 1e-3) {
         EXPECT_GT(last, first) << p.transpose();
       }
-      if (depth(tray, p) > kGripper.finger_length) {
+      if (depth(tray, p) > reach) {
         EXPECT_EQ(last, first) << p.transpose();
       }
     }
@@ -54,7 +56,8 @@ TEST(Dmg, NodesFormABandNoDeeperThanTheFingerReaches) {
 
 TEST(Dmg, MidEdgeAngleSetMatchesTheClosedForm) {
   // At the middle of the bottom edge (y = -0.1) at depth d the palm clears the tray exactly when
-  // finger_length sin(theta) - palm_width / 2 |cos(theta)| > d.
+  // D sin(theta) - palm_width / 2 |cos(theta)| > d, with the palm's front D = finger_length -
+  // tip_beyond_tcp behind the contact.
   const Dmg& dmg = paper_dmg();
   const std::uint32_t K = static_cast<std::uint32_t>(dmg.options().angle_samples);
   int checked = 0;
@@ -63,9 +66,9 @@ TEST(Dmg, MidEdgeAngleSetMatchesTheClosedForm) {
     const double d = n.p.y() + 0.1;
     for (std::uint32_t k = 0; k < K; ++k) {
       const double t = dmg.sample_angle(k);
-      const bool expected =
-          kGripper.finger_length * std::sin(t) - 0.5 * kGripper.palm_width * std::abs(std::cos(t)) >
-          d;
+      const bool expected = (kGripper.finger_length - kGripper.tip_beyond_tcp) * std::sin(t) -
+                                0.5 * kGripper.palm_width * std::abs(std::cos(t)) >
+                            d;
       const bool got = (k + K - n.samples.first) % K < n.samples.count;
       EXPECT_EQ(got, expected) << "p = " << n.p.transpose() << ", theta = " << rad_to_deg(t);
     }
@@ -279,8 +282,8 @@ TEST(GraspableBand, RectanglePiecesAreConvexTrapezoidsCoveringTheBand) {
     EXPECT_TRUE(p.is_convex());
     area += p.area();
   }
-  // Band area: outer rectangle minus the inner one inset by finger_length.
-  const double L = kGripper.finger_length;
+  // Band area: outer rectangle minus the inner one inset by the deepest grasp.
+  const double L = kGripper.finger_length - kGripper.tip_beyond_tcp;
   EXPECT_NEAR(area, 0.3 * 0.2 - (0.3 - 2 * L) * (0.2 - 2 * L), 1e-12);
   // Every DMG node lies in some piece.
   for (const DmgNode& n : paper_dmg().nodes()) {

@@ -27,17 +27,48 @@ bool slide_hits_by_sampling(const model::GripperModel& g, const Vector2& p, doub
 
 TEST(Footprint, FingerAndPalmFollowTheConvention) {
   const model::GripperModel g;
-  // theta = 90 deg: z_G = +y points into the tray, the finger lies below p, the palm below that.
+  // theta = 90 deg: z_G = +y points into the tray. The contact is the TCP, the pads' centre: the
+  // fingertips lie 6 mm beyond it (docs/motion.md), the finger joints 52 - 6 = 46 mm behind it,
+  // the palm behind the joints.
+  const double tip = 0.006, joint = 0.052 - 0.006;
   const ConvexShape f = finger_shape(g, Vector2(0, 0), kPi / 2);
   const Aabb fb = f.bounds();
-  EXPECT_NEAR(fb.lo.y(), -g.finger_length, 1e-15);
-  EXPECT_NEAR(fb.hi.y(), 0.0, 1e-15);
+  EXPECT_NEAR(fb.lo.y(), -joint, 1e-15);
+  EXPECT_NEAR(fb.hi.y(), tip, 1e-15);
   EXPECT_NEAR(fb.hi.x() - fb.lo.x(), g.finger_width, 1e-15);
   const Aabb pb = palm_shape(g, Vector2(0, 0), kPi / 2).bounds();
-  EXPECT_NEAR(pb.hi.y(), -g.finger_length, 1e-15);
-  EXPECT_NEAR(pb.lo.y(), -g.finger_length - g.palm_length, 1e-15);
+  EXPECT_NEAR(pb.hi.y(), -joint, 1e-15);
+  EXPECT_NEAR(pb.lo.y(), -joint - g.palm_length, 1e-15);
   EXPECT_NEAR(pb.hi.x() - pb.lo.x(), g.palm_width, 1e-15);
+  EXPECT_NEAR(g.max_grasp_depth(), joint, 1e-15);
   EXPECT_TRUE(to_polygon(f).is_convex());
+}
+
+TEST(Footprint, GripperFootprintIsTheShapesTheDmgTests) {
+  // One geometry: the polygons a simulated cell checks for collisions (gripper_footprint) are
+  // the DMG's finger and palm rectangles, at any angle and with a tip offset other than 6 mm.
+  model::GripperModel g;
+  g.tip_beyond_tcp = 0.011;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> angle(-kPi, kPi), pos(-0.1, 0.1);
+  for (int trial = 0; trial < 50; ++trial) {
+    const double theta = angle(rng);
+    const Vector2 p(pos(rng), pos(rng));
+    const auto polygons = gripper_footprint(g, p, theta);
+    const ConvexShape shapes[2] = {finger_shape(g, p, theta), palm_shape(g, p, theta)};
+    for (int s = 0; s < 2; ++s) {
+      ASSERT_EQ(polygons[static_cast<std::size_t>(s)].size(), shapes[s].n);
+      for (std::size_t i = 0; i < shapes[s].n; ++i) {
+        EXPECT_TRUE(polygons[static_cast<std::size_t>(s)].contains(shapes[s].v[i], 1e-12));
+      }
+      EXPECT_NEAR(polygons[static_cast<std::size_t>(s)].area(), to_polygon(shapes[s]).area(),
+                  1e-15);
+    }
+    // The fingertips' middle lies tip_beyond_tcp along u from the contact.
+    const Vector2 u(std::cos(theta), std::sin(theta));
+    EXPECT_TRUE(polygons[0].contains(p + 0.011 * u, 1e-12));
+    EXPECT_FALSE(polygons[0].contains(p + 0.0115 * u, 0.0));
+  }
 }
 
 TEST(Footprint, SweptHullContainsBothEndsAndIsConvex) {

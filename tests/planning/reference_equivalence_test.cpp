@@ -213,7 +213,16 @@ TEST_F(ReferenceEquivalence, Algorithm1SameStatusCostsSizesAndChoice) {
       continue;
     }
     EXPECT_EQ(plan.chosen, ref.chosen) << "trial " << trial;
-    if (same_loads) {
+    // The failure message also prints each candidate's peak torques, which equal-cost paths of
+    // equal peak force can still differ in.
+    bool same_torques = true;
+    for (std::size_t k = 0; k < 4; ++k) {
+      for (std::size_t i = 0; i < 2; ++i) {
+        same_torques = same_torques && std::abs(plan.candidates[k].peak_torque[i] -
+                                                ref.candidates[k].peak_torque[i]) < 1e-9;
+      }
+    }
+    if (same_loads && same_torques) {
       EXPECT_EQ(plan.message, ref.message) << "trial " << trial;
     }
     if (plan.status != Status::kOk) continue;

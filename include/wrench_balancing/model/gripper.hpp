@@ -3,8 +3,16 @@
 /// A parallel-jaw gripper pinching the tray's edge. Gripper frame G (see docs/conventions.md):
 /// z_G is the approach direction (from the palm toward the fingertips), x_G the closing direction
 /// of the fingers, origin at the tool centre point (TCP): the middle of the finger pads at the
-/// contact. In the tray plane, a grasp is a contact point p (where the fingertips are) and an
-/// approach angle theta: z_G = (cos theta, sin theta, 0) in T, pointing into the tray.
+/// contact. In the tray plane, a grasp is a contact point p (where the TCP is) and an approach
+/// angle theta: z_G = (cos theta, sin theta, 0) in T, pointing into the tray.
+///
+/// The one gripper geometry of the library. Along z_G, measured from the TCP [m]:
+///   - the fingertips at +tip_beyond_tcp (the pads' far edge: the fingers reach that far into
+///     the tray beyond the contact point);
+///   - the finger joints at -max_grasp_depth() = tip_beyond_tcp - finger_length;
+///   - the palm from the finger joints back to -(max_grasp_depth() + palm_length).
+/// The DMG's footprint (planning/footprint.hpp), the motion layer's TCP (motion/yumi_model.hpp
+/// puts the TCP on the contact) and the simulated cells' collision checks all use these numbers.
 /// Defaults: the YuMi SmartGripper (docs/yumi_facts.md).
 
 #include <cmath>
@@ -25,9 +33,12 @@ struct GripperModel {
   double min_grip_force = 0.0;      ///< [N]
   double mass = 0.230;              ///< [kg]
   /// How far the fingertips reach beyond the TCP (the pads' contact centre) along z_G [m]
-  /// (docs/motion.md). The simulated cells place the physical fingers with it; the DMG's
-  /// footprint still takes the contact point as the tip (issue: one gripper geometry).
+  /// (docs/motion.md).
   double tip_beyond_tcp = 0.006;
+
+  /// The deepest a contact (the TCP) can sit behind the tray's edge: there the finger joints,
+  /// and so the palm's front, meet the edge [m].
+  double max_grasp_depth() const noexcept { return finger_length - tip_beyond_tcp; }
 
   /// The YuMi SmartGripper.
   static GripperModel yumi_smart_gripper() { return GripperModel{}; }

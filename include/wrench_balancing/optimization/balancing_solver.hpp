@@ -94,6 +94,11 @@ struct MultiStartOptions {
   int random_starts = 1;             ///< seeded random starts per pair of pieces
   std::uint32_t seed = 1;            ///< seed of the std::mt19937 drawing the random starts
   std::optional<GraspPair> initial;  ///< also start from this pair (e.g. the current grasps)
+  /// Answers whose cost is within this of the lowest are ties [cost units]; with `initial` set,
+  /// the tie nearest it wins (the least sum of |p_i - initial p_i|). Problem 1 often has a
+  /// continuum of optima (any pair whose midpoint is the COM zeroes eq. 10's force and torque
+  /// terms); without the rule the pick among them hangs on rounding and may be across the tray.
+  double tie_tolerance = 1e-8;
   /// Throws std::invalid_argument naming the bad field.
   void validate() const;
 };
@@ -101,7 +106,8 @@ struct MultiStartOptions {
 /// Multi-start SLSQP over every pair of region pieces: from `initial` (when set, projected into
 /// each piece), the pieces' centroids, the `grid_starts` best mutually distant pairs of a coarse
 /// grid, and seeded random points. The best
-/// feasible answer wins; `evaluations`, `starts` and `time_us` count every start.
+/// feasible answer wins (of answers tied within `tie_tolerance`, the one nearest `initial`);
+/// `evaluations`, `starts` and `time_us` count every start.
 BalancingResult solve_global(const BalancingProblem& problem,
                              const MultiStartOptions& multistart = {},
                              const SolverOptions& options = {});

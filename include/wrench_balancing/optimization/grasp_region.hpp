@@ -95,7 +95,7 @@ std::vector<model::Polygon2> edge_band_pieces(const model::Polygon2& outline, do
 
 /// The force-balancing experiments' preset: each grasp stays on its side of the tray (grasp 1 at
 /// x <= 0, grasp 2 at x >= 0 in T), inside the graspable band of depth [min_depth, max_depth];
-/// max_depth <= 0 means the gripper's finger length.
+/// max_depth <= 0 means the gripper's deepest grasp (GripperModel::max_grasp_depth()).
 /// `exclude_edges` lists outline edges (edge i joins vertex i to i+1) whose band piece is left
 /// out, e.g. an edge the arms cannot reach with the approach the planner chooses.
 GraspRegions side_regions(const model::TrayModel& tray, const model::GripperModel& gripper,

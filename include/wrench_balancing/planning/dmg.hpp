@@ -8,7 +8,7 @@
 ///   - the finger body clears every feature: top-face features block the top finger, bottom-face
 ///     features the opposite finger (both fingers share the footprint of footprint.hpp),
 ///   - the palm clears the tray outline and every feature (so the finger joints are off the tray
-///     and the contact is no deeper than finger_length),
+///     and the contact is no deeper than max_grasp_depth()),
 ///   - the tray is thinner than the gripper's maximum opening.
 /// Each point's feasible angles split into circular runs; each run is one node <p_n, A_n>.
 /// Runs that pass through theta = 0 are one node. Points with no feasible angle have no node.
@@ -258,7 +258,7 @@ class DexterousManipulationGraph {
 using Dmg = DexterousManipulationGraph;
 
 /// The part of the tray a gripper can pinch, as convex pieces for the optimiser's region
-/// constraint g_i(p_i) <= 0 (one trapezoid per outline edge: the strip of depth finger_length
+/// constraint g_i(p_i) <= 0 (one trapezoid per outline edge: the strip of depth max_grasp_depth()
 /// along the edge, cut at each vertex by the angle bisector). Features and holes are not
 /// subtracted, as in the paper's optimiser step. For non-convex outlines a strip may reach past a
 /// reflex vertex into the tray's interior; pieces are always convex and inside the strip.

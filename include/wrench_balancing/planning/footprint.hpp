@@ -2,12 +2,13 @@
 /// @file
 /// The gripper's footprint in the tray plane (x, y of T) [m] and the allocation-free geometry
 /// the DMG uses to test it: a grasp at contact point p with approach angle theta, u = (cos theta,
-/// sin theta) pointing from the palm into the tray (docs/conventions.md). The finger body is the
-/// rectangle from p back to p - finger_length u, finger_width wide (both fingers share it: one on
-/// the top face, the opposite finger on the bottom face); the palm is the rectangle behind the
-/// finger joints, from p - finger_length u back to p - (finger_length + palm_length) u,
-/// palm_width wide. A slide of the gripper at fixed theta from p_a to p_b sweeps the convex hull
-/// of the shape at both ends.
+/// sin theta) pointing from the palm into the tray (docs/conventions.md). The contact point is the
+/// TCP, as in the motion layer (model/gripper.hpp). The finger body is the rectangle from the
+/// fingertips at p + tip_beyond_tcp u back to the finger joints at p - max_grasp_depth() u,
+/// finger_width wide (both fingers share it: one on the top face, the opposite finger on the
+/// bottom face); the palm is the rectangle behind the finger joints, from p - max_grasp_depth() u
+/// back to p - (max_grasp_depth() + palm_length) u, palm_width wide. A slide of the gripper at
+/// fixed theta from p_a to p_b sweeps the convex hull of the shape at both ends.
 ///
 /// The allocation-free shape tests stay inline: the DMG build and every query run them per angle
 /// sample in their inner loops. gripper_footprint(), distance() and the PreparedPolygon
@@ -85,7 +86,7 @@ inline ConvexShape rectangle_along(const Vector2& back, const Vector2& u, double
 /// The finger body at grasp (p, u) [m], u = (cos theta, sin theta).
 inline ConvexShape finger_shape(const model::GripperModel& g, const Vector2& p,
                                 const Vector2& u) noexcept {
-  return rectangle_along(p - g.finger_length * u, u, g.finger_length, g.finger_width);
+  return rectangle_along(p - g.max_grasp_depth() * u, u, g.finger_length, g.finger_width);
 }
 /// The finger body at grasp (p, theta) [m, rad].
 inline ConvexShape finger_shape(const model::GripperModel& g, const Vector2& p,
@@ -96,7 +97,8 @@ inline ConvexShape finger_shape(const model::GripperModel& g, const Vector2& p,
 /// The palm behind the finger joints at grasp (p, u) [m], u = (cos theta, sin theta).
 inline ConvexShape palm_shape(const model::GripperModel& g, const Vector2& p,
                               const Vector2& u) noexcept {
-  return rectangle_along(p - (g.finger_length + g.palm_length) * u, u, g.palm_length, g.palm_width);
+  return rectangle_along(p - (g.max_grasp_depth() + g.palm_length) * u, u, g.palm_length,
+                         g.palm_width);
 }
 /// The palm behind the finger joints at grasp (p, theta) [m, rad].
 inline ConvexShape palm_shape(const model::GripperModel& g, const Vector2& p,

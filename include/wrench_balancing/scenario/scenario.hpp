@@ -77,7 +77,7 @@ struct RegionsSection {
   double rectangle_depth = 0.0;          ///< rectangles: depth from each short end; 0 = a third [m]
   double rectangle_margin = 0.005;       ///< rectangles: inset from the tray's sides [m]
   double band_min_depth = 0.005;         ///< sides / edge_band: nearest grasp to the edge [m]
-  double band_max_depth = 0.0;           ///< sides / edge_band: farthest; 0 = finger length [m]
+  double band_max_depth = 0.0;           ///< sides / edge_band: farthest; 0 = deepest grasp [m]
   /// sides / edge_band: outline edges left out (edge i joins vertex i to i+1; for a `size:` tray
   /// 0 is the -y long edge, 1 the +x short edge, 2 the +y long edge, 3 the -x short edge).
   std::vector<std::size_t> exclude_edges;
