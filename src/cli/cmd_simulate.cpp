@@ -127,7 +127,8 @@ void run_simulate(const SimulateArguments& args) {
     std::filesystem::create_directories(args.out_dir);
     const std::string base = args.out_dir + "/";
     write_trace_csv(base + "trace.csv", ep);
-    top_view(s.tray, ep, "Top view: " + (s.name.empty() ? std::string("scenario") : s.name))
+    top_view(s.tray, s.gripper, ep,
+             "Top view: " + (s.name.empty() ? std::string("scenario") : s.name))
         .save(base + "top_view.svg");
     error_plot(ep, "Force and torque errors over time (cf. the paper's Fig. 4a)")
         .save(base + "errors.svg");

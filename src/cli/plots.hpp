@@ -10,7 +10,9 @@
 
 #include <wrench_balancing/core/small_matrix.hpp>
 #include <wrench_balancing/io/svg.hpp>
+#include <wrench_balancing/model/gripper.hpp>
 #include <wrench_balancing/model/tray.hpp>
+#include <wrench_balancing/planning/footprint.hpp>
 #include <wrench_balancing/sim/episode.hpp>
 
 namespace wrench_balancing::cli {
@@ -18,8 +20,8 @@ namespace wrench_balancing::cli {
 inline const char* kArmColour[2] = {"#1f77b4", "#d62728"};
 
 /// Top view of one episode.
-inline io::SvgDocument top_view(const model::TrayModel& tray, const sim::EpisodeResult& ep,
-                                const std::string& title) {
+inline io::SvgDocument top_view(const model::TrayModel& tray, const model::GripperModel& gripper,
+                                const sim::EpisodeResult& ep, const std::string& title) {
   const auto [lo, hi] = tray.outline.bounding_box();
   const Vector2 pad(0.06, 0.05);
   io::SvgDocument svg(760, 560, lo - pad, hi + pad, 30);
@@ -36,14 +38,32 @@ inline io::SvgDocument top_view(const model::TrayModel& tray, const sim::Episode
     svg.text(o.com + Vector2(0, -0.004), o.name + " " + std::to_string(int(o.mass * 1000)) + " g",
              10, "middle", "#333333");
   }
-  // Sliding paths and grasps.
+  // Sliding paths: the executed contacts (solid, with the finger body's outline,
+  // model/gripper.hpp's geometry, about every 2 cm of slide and 20 degrees of turn), else the
+  // plan's (dashed).
   for (const auto& req : ep.requests) {
     for (int i = 0; i < 2; ++i) {
-      const auto& path = req.paths[static_cast<std::size_t>(i)];
+      const auto k = static_cast<std::size_t>(i);
+      const auto& executed = req.executed[k];
+      const auto& path = executed.size() >= 2 ? executed : req.paths[k];
       if (path.size() < 2) continue;
       std::vector<Vector2> pts;
       for (const auto& w : path) pts.push_back(w.p_T);
-      svg.polyline(pts, {kArmColour[i], "none", 2.0, 0.8, "5 3"});
+      if (&path == &executed) {
+        std::size_t drawn = 0;
+        for (std::size_t n = 0; n < path.size(); ++n) {
+          const double slid = (path[n].p_T - path[drawn].p_T).norm();
+          const double turned =
+              std::abs(std::remainder(path[n].theta - path[drawn].theta, 2 * kPi));
+          if (n > 0 && slid < 0.02 && turned < 0.35 && n + 1 < path.size()) continue;
+          drawn = n;
+          const auto body = planning::gripper_footprint(gripper, path[n].p_T, path[n].theta);
+          svg.polygon(body[0].vertices(), {kArmColour[i], "none", 0.7, 0.45});
+        }
+        svg.polyline(pts, {kArmColour[i], "none", 2.0, 0.9});
+      } else {
+        svg.polyline(pts, {kArmColour[i], "none", 2.0, 0.8, "5 3"});
+      }
     }
   }
   for (int i = 0; i < 2; ++i) {
@@ -83,8 +103,12 @@ inline io::SvgDocument top_view(const model::TrayModel& tray, const sim::Episode
     y -= 16;
   };
   legend("#2ca02c", "COM estimate and its 95% ellipse (black cross: true COM)");
-  legend(kArmColour[1], "arm 2 (left): hollow = before, filled = after, dashed = slide");
-  legend(kArmColour[0], "arm 1 (right): hollow = before, filled = after, dashed = slide");
+  legend(kArmColour[1], "arm 2 (left): hollow = before, filled = after, line = executed slide");
+  legend(kArmColour[0], "arm 1 (right): hollow = before, filled = after, line = executed slide");
+  legend("#bbbbbb",
+         "thin outlines: the finger body along the slide (tips " +
+             std::to_string(static_cast<int>(std::lround(1000.0 * gripper.tip_beyond_tcp))) +
+             " mm beyond the contact)");
   return svg;
 }
 

@@ -5,8 +5,8 @@
 
 #include <string>
 
-#include <wrench_balancing/sim/episode.hpp>
 #include <wrench_balancing/scenario/scenario.hpp>
+#include <wrench_balancing/sim/episode.hpp>
 
 namespace wrench_balancing::sim {
 namespace {
@@ -16,8 +16,8 @@ using pipeline::BalanceOutcome;
 const std::string kExamples = std::string(WRENCH_BALANCING_SOURCE_DIR) + "/examples/scenarios/";
 
 TEST(ExampleScenarios, EachOneRunsThroughTheWholeLoopOnTheMock) {
-  for (const char* name :
-       {"paper_force_balancing.yaml", "paper_torque_balancing.yaml", "paper_both.yaml"}) {
+  for (const char* name : {"paper_force_balancing.yaml", "paper_torque_balancing.yaml",
+                           "paper_both.yaml", "around_an_object.yaml"}) {
     SCOPED_TRACE(name);
     const scenario::Scenario s = scenario::load_scenario_file(kExamples + name);
     EpisodeOptions options;
