@@ -554,6 +554,11 @@ void Balancer::do_checking(Time now) {
     finish(BalanceOutcome::kAlreadyBalanced, "the plan would not improve the balance", now);
     return;
   }
+  // No slide through an obstacle and no turn into one (a penalised crossing is never executed).
+  if (plan.obstacle_crossings > 0 || plan.blocked_turns > 0) {
+    reject("a path crosses an obstacle or turns into one");
+    return;
+  }
   // Predicted loads along the whole sequence within the limits, with a margin.
   for (int i = 0; i < 2; ++i) {
     const model::ArmLoadLimits& lim = options_.safety.arms[k(i)];

@@ -258,6 +258,10 @@ std::unique_ptr<BalancePlan> StandardPlanner::plan(const PlanRequest& request) {
                                                                " paths the IK refused part-way)"
                                                          : std::string()));
     }
+    plan->obstacle_crossings =
+        last_in_hand_.paths[0].obstacle_crossings + last_in_hand_.paths[1].obstacle_crossings;
+    plan->blocked_turns =
+        last_in_hand_.paths[0].blocked_turns + last_in_hand_.paths[1].blocked_turns;
     for (int i = 0; i < 2; ++i) {
       plan->paths[k(i)] = last_in_hand_.contact_paths[k(i)];
       plan->targets[k(i)] =

@@ -95,6 +95,24 @@ bool DexterousManipulationGraph::contact_on_tray(const Vector2& p) const noexcep
   return true;
 }
 
+bool DexterousManipulationGraph::segment_on_tray(const Vector2& a,
+                                                 const Vector2& b) const noexcept {
+  if (!contact_on_tray(a) || !contact_on_tray(b)) return false;
+  // Both ends are on the tray, so the segment leaves it only by crossing a boundary.
+  auto crosses = [&](const model::Polygon2& boundary) {
+    for (std::size_t j = 0; j < boundary.size(); ++j) {
+      if (model::segments_intersect(a, b, boundary.vertex(j), boundary.vertex(j + 1))) return true;
+    }
+    return false;
+  };
+  // A convex outline contains every segment between two of its points.
+  if (!outline_.use_convex && crosses(geometry_.tray.outline)) return false;
+  for (const auto& hole : geometry_.tray.holes) {
+    if (crosses(hole)) return false;
+  }
+  return true;
+}
+
 bool DexterousManipulationGraph::pose_clear(const Vector2& p, const Vector2& u,
                                             const Vector2& d) const noexcept {
   if (geometry_.tray.thickness > geometry_.gripper.max_opening) return false;
@@ -223,6 +241,7 @@ void DexterousManipulationGraph::try_edge(std::uint32_t a, std::uint32_t b, std:
   const auto K = static_cast<std::uint32_t>(options_.angle_samples);
   const Vector2 d = nb.p - na.p;
   std::fill(ok.begin(), ok.end(), 0);
+  if (!segment_on_tray(na.p, nb.p)) return;  // the contact would leave the tray part-way
   bool any = false;
   for (std::uint32_t s = 0; s < na.samples.count; ++s) {
     const std::uint32_t k = (na.samples.first + s) % K;

@@ -295,13 +295,86 @@ void second_leg(const Dmg& dmg, const InHandProblem& problem, const PlannerOptio
   ws.obstacles.remove_grippers();  // REMOVEGRIPPEROBSTACLE()
 }
 
+/// True when a straight slide of the gripper from a to b at angle theta keeps the contact on the
+/// tray, the palm off the outline, finger and palm off the features and off `obstacles`.
+bool end_slide_clear(const Dmg& dmg, const ObstacleSet& obstacles, const Vector2& a,
+                     const Vector2& b, double theta) {
+  if (!dmg.segment_on_tray(a, b)) return false;
+  const Vector2 u(std::cos(theta), std::sin(theta));
+  const Vector2 d = b - a;
+  if (!dmg.pose_clear(a, u, d)) return false;
+  return !obstacles.hits(swept(finger_shape(dmg.gripper(), a, u), d)) &&
+         !obstacles.hits(swept(palm_shape(dmg.gripper(), a, u), d));
+}
+
+/// Crossings and blocked turns of candidate c's paths, as the reason it cannot be executed ("" when
+/// there are none).
+std::string path_obstructions(const InHandCandidate& c) {
+  std::ostringstream m;
+  for (std::size_t i = 0; i < 2; ++i) {
+    const DmgPath& p = c.paths[i];
+    if (p.obstacle_crossings > 0) {
+      m << (m.tellp() > 0 ? ", " : "") << "arm " << i + 1 << "'s path crosses an obstacle ("
+        << p.obstacle_crossings << " edges)";
+    }
+    if (p.blocked_turns > 0) {
+      m << (m.tellp() > 0 ? ", " : "") << "arm " << i + 1 << " turns into an obstacle ("
+        << p.blocked_turns << " turns)";
+    }
+  }
+  return m.str();
+}
+
+/// The end slides of candidate c (exact grasp -> start node, goal node -> exact target p*) of arm
+/// `arm`, with ws.obstacles holding the objects and the other gripper where it is meanwhile. A
+/// blocked start slide sets c.blocked; a blocked target slide ends the path at the goal node.
+void check_end_slides(const Dmg& dmg, const InHandProblem& problem, const InHandPlan& plan,
+                      const InHandWorkspace& ws, std::size_t arm, InHandCandidate& c) {
+  const ContactPath& w = c.paths[arm].waypoints;
+  const Vector2& start = problem.start[arm].p;
+  if ((w.front().p_T - start).norm() > 1e-12 &&
+      !end_slide_clear(dmg, ws.obstacles, start, w.front().p_T, plan.starts[arm].theta)) {
+    std::ostringstream m;
+    m << "arm " << arm + 1 << " cannot slide from its grasp to its DMG node clear of the tray's "
+      << "edges, features and obstacles";
+    c.blocked = m.str();
+    return;
+  }
+  const Vector2& p_star = problem.targets[c.swapped_targets ? 1 - arm : arm];
+  c.exact_target[arm] = (w.back().p_T - p_star).norm() <= 1e-12 ||
+                        end_slide_clear(dmg, ws.obstacles, w.back().p_T, p_star, w.back().theta);
+}
+
 /// The measure ORDEREDPATHS and the outer step compare, path_a.SIZE + path_b.SIZE (or the sum of
 /// the costs, PathMeasure::kCost), of every candidate with both legs, and its predicted loads.
-void measure_candidates(const InHandProblem& problem, const PlannerOptions& options,
-                        InHandPlan& plan) {
+/// A candidate that cannot be executed as it is (InHandCandidate::blocked) is out of play.
+void measure_candidates(const Dmg& dmg, const InHandProblem& problem, const PlannerOptions& options,
+                        InHandWorkspace& ws, InHandPlan& plan) {
   for (InHandCandidate& c : plan.candidates) {
     c.paths_valid = c.paths[0].ok() && c.paths[1].ok();
     if (!c.paths_valid) continue;
+    c.blocked = path_obstructions(c);
+    if (c.blocked.empty() && options.exact_endpoints) {
+      // The first mover n with m at its start, then m with n where n ended.
+      const auto n = static_cast<std::size_t>(arm_index(c.order[0]));
+      const auto m = static_cast<std::size_t>(arm_index(c.order[1]));
+      ws.obstacles.add_gripper(dmg.gripper(), problem.start[m].p, problem.start[m].theta,
+                               options.gripper_clearance);
+      check_end_slides(dmg, problem, plan, ws, n, c);
+      ws.obstacles.remove_grippers();
+      if (c.blocked.empty()) {
+        const ContactWaypoint& n_end = c.paths[n].waypoints.back();
+        const Vector2 n_p =
+            c.exact_target[n] ? problem.targets[c.swapped_targets ? 1 - n : n] : n_end.p_T;
+        ws.obstacles.add_gripper(dmg.gripper(), n_p, n_end.theta, options.gripper_clearance);
+        check_end_slides(dmg, problem, plan, ws, m, c);
+        ws.obstacles.remove_grippers();
+      }
+    }
+    if (!c.blocked.empty()) {
+      c.paths_valid = false;
+      continue;
+    }
     c.measure = options.measure == PathMeasure::kNodeCount
                     ? static_cast<double>(c.paths[0].size() + c.paths[1].size())
                     : c.paths[0].cost + c.paths[1].cost;
@@ -373,7 +446,9 @@ void report_failure(const InHandProblem& problem, InHandPlan& plan) {
     any_paths = any_paths || c.paths_valid;
     m << (k > 0 ? "; " : "") << (c.swapped_targets ? "swapped" : "direct") << " targets, order "
       << arm_index(c.order[0]) + 1 << "-" << arm_index(c.order[1]) + 1 << ": ";
-    if (!c.paths_valid) {
+    if (!c.blocked.empty()) {
+      m << c.blocked;
+    } else if (!c.paths_valid) {
       bool first = true;
       for (Arm a : c.order) {
         const auto i = static_cast<std::size_t>(arm_index(a));
@@ -419,7 +494,7 @@ void take_chosen(const InHandProblem& problem, const PlannerOptions& options, In
       }
     }
     cp.insert(cp.end(), best.paths[i].waypoints.begin(), best.paths[i].waypoints.end());
-    if (options.exact_endpoints) {
+    if (options.exact_endpoints && best.exact_target[i]) {
       const Vector2 p_star = problem.targets[best.swapped_targets ? 1 - i : i];
       if ((cp.back().p_T - p_star).norm() > 1e-12) cp.push_back({p_star, cp.back().theta});
     }
@@ -452,7 +527,7 @@ InHandPlan find_in_hand_paths(const Dmg& dmg, const InHandProblem& problem,
   for (InHandCandidate& c : plan.candidates) {
     second_leg(dmg, problem, options, plan.starts, first_leg, start_boxes, ws, c);
   }
-  measure_candidates(problem, options, plan);
+  measure_candidates(dmg, problem, options, ws, plan);
   plan.chosen = choose_candidate(plan, options.mode);
   if (plan.chosen < 0) {
     report_failure(problem, plan);

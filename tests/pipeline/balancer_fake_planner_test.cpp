@@ -15,7 +15,7 @@ namespace {
 
 class FakePlanner : public BalancePlanner {
  public:
-  enum class Answer { kFail, kOverload, kNoImprovement, kThrow };
+  enum class Answer { kFail, kOverload, kNoImprovement, kThrow, kCrossing };
   explicit FakePlanner(Answer a) : answer_(a) {}
   std::unique_ptr<BalancePlan> plan(const PlanRequest& request) override {
     ++calls;
@@ -34,6 +34,7 @@ class FakePlanner : public BalancePlanner {
     plan->before.torque_error = 0.1;
     plan->after.torque_error = answer_ == Answer::kNoImprovement ? 0.099 : 0.01;
     plan->peak_force = {answer_ == Answer::kOverload ? 100.0 : 1.0, 1.0};
+    if (answer_ == Answer::kCrossing) plan->obstacle_crossings = 1;
     return plan;
   }
   int calls = 0;
@@ -95,6 +96,20 @@ TEST(Balancer, APlanThatFailsACheckIsNeverExecuted) {
     EXPECT_LT((q1[1] - q0[1]).cwiseAbs().maxCoeff(), 1e-9);
     EXPECT_FALSE(rig.sim.truth().dropped);
   }
+}
+
+TEST(Balancer, APlanThatCrossesAnObstacleIsNeverExecuted) {
+  // A penalised crossing may come out of a planner; the Balancer's own check refuses it.
+  Rig rig(off_centre_cell(), FakePlanner::Answer::kCrossing);
+  const auto q0 = rig.sim.joint_positions();
+  rig.balancer->request_balance();
+  rig.balancer->run_until(5.0);
+  EXPECT_EQ(rig.planner.calls, 1);
+  EXPECT_EQ(rig.balancer->report().outcome, BalanceOutcome::kPlanRejected);
+  EXPECT_EQ(rig.balancer->report().reason, "a path crosses an obstacle or turns into one");
+  EXPECT_EQ(rig.balancer->log().count(EventKind::kStepStarted), 0u);
+  const auto q1 = rig.sim.joint_positions();
+  EXPECT_LT((q1[0] - q0[0]).cwiseAbs().maxCoeff(), 1e-9);
 }
 
 TEST(Balancer, AnExceptionFromThePlannerIsAnInternalErrorAndNothingMoves) {

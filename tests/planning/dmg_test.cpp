@@ -258,6 +258,79 @@ TEST(Dmg, WallsAcrossTheBandSplitItIntoComponentsWithStableIds) {
   EXPECT_EQ(a.component_sizes()[0], a.component_sizes()[1]);  // the tray's symmetry
 }
 
+/// True when some point of the segment [a, b] (sampled every 0.1 mm) lies in the open
+/// axis-aligned box (lo, hi).
+bool segment_enters_box(const Vector2& a, const Vector2& b, const Vector2& lo, const Vector2& hi) {
+  const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / 1e-4)));
+  for (int i = 0; i <= n; ++i) {
+    const Vector2 q = a + (static_cast<double>(i) / n) * (b - a);
+    if (q.x() > lo.x() && q.x() < hi.x() && q.y() > lo.y() && q.y() < hi.y()) return true;
+  }
+  return false;
+}
+
+/// The edge between the nodes at grid points p and q (any run), or nullptr.
+const DmgEdge* edge_between_points(const Dmg& dmg, const Vector2& p, const Vector2& q) {
+  for (const DmgEdge& e : dmg.edges()) {
+    const Vector2& a = dmg.node(e.a).p;
+    const Vector2& b = dmg.node(e.b).p;
+    if (((a - p).norm() < 1e-9 && (b - q).norm() < 1e-9) ||
+        ((a - q).norm() < 1e-9 && (b - p).norm() < 1e-9)) {
+      return &e;
+    }
+  }
+  return nullptr;
+}
+
+DmgOptions centimetre_grid() {
+  DmgOptions options;
+  options.resolution = 0.01;
+  return options;
+}
+
+TEST(Dmg, NoEdgeCutsAcrossAHoleBetweenGridPoints) {
+  // A 4 mm square hole at (0, -0.09), in the middle of four grid points of the 10 mm grid
+  // (x = +-0.005, y = -0.095 and -0.085): no grid point is in it, the four axis-aligned edges
+  // around it pass 3 mm from it, and both diagonals run through its centre.
+  model::TrayModel tray = model::TrayModel::paper_tray();
+  tray.holes.push_back(model::Polygon2::rectangle(-0.002, -0.092, 0.002, -0.088, "hole"));
+  const Dmg dmg = Dmg::build(tray, kGripper, centimetre_grid());
+  const Vector2 lo(-0.002, -0.092), hi(0.002, -0.088);
+  for (const DmgEdge& e : dmg.edges()) {
+    EXPECT_FALSE(segment_enters_box(dmg.node(e.a).p, dmg.node(e.b).p, lo, hi))
+        << dmg.node(e.a).p.transpose() << " -> " << dmg.node(e.b).p.transpose();
+  }
+  // The band stays connected around the hole.
+  EXPECT_NE(edge_between_points(dmg, Vector2(-0.005, -0.095), Vector2(0.005, -0.095)), nullptr);
+  EXPECT_NE(edge_between_points(dmg, Vector2(-0.005, -0.085), Vector2(0.005, -0.085)), nullptr);
+  EXPECT_EQ(edge_between_points(dmg, Vector2(-0.005, -0.095), Vector2(0.005, -0.085)), nullptr);
+}
+
+TEST(Dmg, NoEdgeCutsAcrossANotchInTheOutline) {
+  // A slot 2 mm wide and 30 mm deep cut into the -y edge at x = 0, between the grid columns
+  // x = +-0.005: a slide across it below y = -0.07 would take the contact off the tray.
+  model::TrayModel tray;
+  tray.outline = model::Polygon2({{-0.15, -0.10},
+                                  {-0.001, -0.10},
+                                  {-0.001, -0.07},
+                                  {0.001, -0.07},
+                                  {0.001, -0.10},
+                                  {0.15, -0.10},
+                                  {0.15, 0.10},
+                                  {-0.15, 0.10}},
+                                 "slotted tray");
+  const Dmg dmg = Dmg::build(tray, kGripper, centimetre_grid());
+  const Vector2 lo(-0.001, -0.10), hi(0.001, -0.07);
+  for (const DmgEdge& e : dmg.edges()) {
+    EXPECT_FALSE(segment_enters_box(dmg.node(e.a).p, dmg.node(e.b).p, lo, hi))
+        << dmg.node(e.a).p.transpose() << " -> " << dmg.node(e.b).p.transpose();
+  }
+  // Nodes on both sides of the slot, and the slide across it above the slot's end.
+  EXPECT_FALSE(nodes_at(dmg, Vector2(-0.005, -0.085)).empty());
+  EXPECT_FALSE(nodes_at(dmg, Vector2(0.005, -0.085)).empty());
+  EXPECT_NE(edge_between_points(dmg, Vector2(-0.005, -0.065), Vector2(0.005, -0.065)), nullptr);
+}
+
 TEST(Dmg, RejectsBadOptionsNamingTheField) {
   DmgOptions options;
   options.resolution = -1.0;

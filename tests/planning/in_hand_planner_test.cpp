@@ -152,6 +152,63 @@ TEST(InHandPlanner, AllNullPathsReportEveryFailedLeg) {
   EXPECT_NE(plan.message.find("no_path"), std::string::npos);
 }
 
+TEST(InHandPlanner, APenalisedCrossingIsRankedButNeverReturned) {
+  // A box across the whole strip between arm 1 and both targets: every candidate's arm 1 would
+  // slide through it. Under the penalty policy the search still returns such a path (with
+  // obstacle_crossings > 0); Algorithm 1 must refuse it, naming the crossing.
+  const Dmg& dmg = corridor_dmg();
+  InHandProblem pr = problem({Vector2(-0.10, -0.085), kPi / 2}, {Vector2(0.12, -0.085), kPi / 2},
+                             Vector2(0.02, -0.085), Vector2(0.08, -0.085));
+  ObstacleSet objects;
+  objects.add("wall box", ObstacleKind::kObject,
+              model::Polygon2::rectangle(-0.04, -0.10, -0.02, -0.04, "wall box"));
+  pr.objects = &objects;
+  PlannerOptions options;
+  options.mode = OrderingMode::kPaper;
+  options.path.policy = ObstaclePolicy::kPenalize;
+  InHandWorkspace ws;
+  const InHandPlan plan = find_in_hand_paths(dmg, pr, options, ws);
+  EXPECT_EQ(plan.status, Status::kNoPath) << plan.message;
+  EXPECT_EQ(plan.chosen, -1);
+  EXPECT_NE(plan.message.find("arm 1's path crosses an obstacle"), std::string::npos)
+      << plan.message;
+  // The crossing paths were found (penalised), so the refusal is Algorithm 1's, not the search's.
+  bool found_crossing = false;
+  for (const InHandCandidate& c : plan.candidates) {
+    found_crossing = found_crossing || (c.paths[0].ok() && c.paths[0].obstacle_crossings > 0);
+  }
+  EXPECT_TRUE(found_crossing);
+}
+
+TEST(InHandPlanner, ABlockedSlideToTheExactTargetEndsAtTheGoalNode) {
+  // p1* lies 4 mm deeper than its nearest DMG nodes (10 mm grid: x = -0.125), and a box stands
+  // 4 mm beyond where the fingertips are at those nodes. The node's pose is clear; sliding on to
+  // p1* would push the tips (6 mm beyond the contact) 2 mm into the box.
+  const Dmg& dmg = paper_dmg();
+  InHandProblem pr = problem({Vector2(-0.135, -0.005), 0.0}, {Vector2(0.135, -0.005), kPi},
+                             Vector2(-0.121, 0.0), Vector2(0.135, -0.005));
+  const double box_x0 = -0.125 + 0.006 + 0.002;  // 2 mm beyond the tips at x = -0.125
+  ObstacleSet objects;
+  objects.add("box", ObstacleKind::kObject,
+              model::Polygon2::rectangle(box_x0, -0.03, box_x0 + 0.02, 0.03, "box"));
+  pr.objects = &objects;
+  PlannerOptions options;
+  options.mode = OrderingMode::kPaper;
+  InHandWorkspace ws;
+  const InHandPlan plan = find_in_hand_paths(dmg, pr, options, ws);
+  ASSERT_EQ(plan.status, Status::kOk) << plan.message;
+  const ContactWaypoint& end = plan.contact_paths[0].back();
+  EXPECT_GT((end.p_T - pr.targets[0]).norm(), 1e-3) << "the path ended at p1*";
+  EXPECT_LT((end.p_T - pr.targets[0]).norm(), 1.5 * dmg.options().resolution);
+  // Truth: at theta = 0 the finger body spans x in [p.x - 0.046, p.x + 0.006], y in p.y +- 0.01.
+  for (const ContactWaypoint& w : plan.contact_paths[0]) {
+    ASSERT_NEAR(angular_distance(w.theta, 0.0), 0.0, 1e-9);
+    const bool overlaps_x = w.p_T.x() + 0.006 >= box_x0;
+    const bool overlaps_y = std::abs(w.p_T.y()) <= 0.03 + 0.01;
+    EXPECT_FALSE(overlaps_x && overlaps_y) << w.p_T.transpose();
+  }
+}
+
 TEST(InHandPlanner, UngraspableStartOrTargetIsInfeasible) {
   const Dmg& dmg = paper_dmg();
   InHandWorkspace ws;

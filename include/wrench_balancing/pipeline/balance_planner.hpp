@@ -71,6 +71,11 @@ struct BalancePlan {
   int reach_retries = 0;
   /// Problem 1's optimum was out of reach, so it was solved again on the reachable regions.
   bool regions_cut_to_reach = false;
+  /// Edges of the paths that cross an obstacle, and turns in place that touch one (the DMG's
+  /// DmgPath counts, summed over both arms). A plan to execute has none: the Balancer refuses
+  /// it otherwise, whatever the planner's obstacle policy.
+  std::size_t obstacle_crossings = 0;
+  std::size_t blocked_turns = 0;
 };
 
 class BalancePlanner {

@@ -12,8 +12,10 @@
 ///   - the tray is thinner than the gripper's maximum opening.
 /// Each point's feasible angles split into circular runs; each run is one node <p_n, A_n>.
 /// Runs that pass through theta = 0 are one node. Points with no feasible angle have no node.
-/// An edge joins nodes at neighbouring grid points (8-neighbourhood) when the gripper can slide
-/// between them at a common angle with the swept finger and palm feasible; the edge keeps the
+/// An edge joins nodes at neighbouring grid points (8-neighbourhood) when the contact stays on the
+/// tray along the whole slide (a diagonal edge cannot cut across a notch or a hole between grid
+/// points) and the gripper can slide between them at a common angle with the swept finger and
+/// palm feasible; the edge keeps the
 /// longest run of such angles (its `sweep`) and the slide length as its cost.
 /// build() also stores, for A*, the obstacle-free distances from kLandmarks landmark nodes per
 /// component to every node (landmark_bound()).
@@ -208,6 +210,9 @@ class DexterousManipulationGraph {
 
   /// True when the contact point is on the tray: inside the outline and not in a hole.
   bool contact_on_tray(const Vector2& p) const noexcept;
+  /// True when the contact stays on the tray along the whole slide from a to b: both ends on it
+  /// and the segment crosses neither the outline (a notch) nor a hole's boundary [m].
+  bool segment_on_tray(const Vector2& a, const Vector2& b) const noexcept;
 
   /// True when the gripper at (p, theta), slid by d [m] at that angle, keeps its finger body clear
   /// of all features and its palm clear of the outline and features (the swept hull when d != 0).

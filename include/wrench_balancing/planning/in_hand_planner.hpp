@@ -9,7 +9,14 @@
 /// two paths' SIZE (node count; PathMeasure::kCost compares slide lengths plus penalties
 /// instead). The paper omits null paths; here an ordering with a missing path is invalid and is
 /// skipped, and when every ordering is invalid the status is kNoPath and `message` names each
-/// failed leg. The eight legs are computed with four searches when the grippers are apart (a
+/// failed leg. Beyond the paper, a candidate is also invalid when a path crosses an obstacle
+/// (possible under ObstaclePolicy::kPenalize: a crossing is ranked, never executed) or turns in
+/// place into one (DmgPath::blocked_turns), or when a gripper cannot slide from its exact grasp
+/// to its start node; the slide from the goal node to the exact target p* is checked too, and
+/// the path ends at the goal node when it is not clear. These end slides (up to the search
+/// distance long) are checked against the tray (contact on it along the slide, palm and
+/// features), the objects and the other gripper where it is meanwhile.
+/// The eight legs are computed with four searches when the grippers are apart (a
 /// second leg reuses the same (arm, target) first-leg search when no edge it evaluated comes near
 /// the other gripper's footprints; exact, see find_in_hand_paths). InHandProblem::forbidden
 /// gives per-arm nodes a gripper must not enter (arm reachability).
@@ -104,6 +111,13 @@ struct InHandCandidate {
   std::array<double, 2> peak_torque{0.0, 0.0};  ///< max ||tau_i|| along the sequence [N m]
   double peak_utilisation = std::numeric_limits<double>::infinity();  ///< max load / limit
   bool within_limits = false;
+  /// Why a candidate with both legs is still not executable (then paths_valid is false): a path
+  /// crosses an obstacle (kPenalize) or turns into one in place, or a gripper cannot slide from
+  /// its exact grasp to its start node. Empty when it is executable.
+  std::string blocked;
+  /// Per arm: the contact path ends at the exact target p* (its last slide from the goal node is
+  /// clear); false: it ends at the goal node, within the search distance of p*.
+  std::array<bool, 2> exact_target{true, true};
 };
 
 /// The output of Algorithm 1. Paths and order are meaningful only when status == kOk.

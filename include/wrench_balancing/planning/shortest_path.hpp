@@ -13,7 +13,8 @@
 /// (the edge's sweep contains it); otherwise it first turns, at the current point and inside the
 /// node's A_n, to the closest allowed angle (circular distance). Turns longer than pi/2 are split
 /// so that every step of the ContactPath is a short arc inside A_n. Turns are checked against the
-/// query's obstacles and counted in DmgPath::blocked_turns (reported, not avoided).
+/// query's obstacles and counted in DmgPath::blocked_turns (reported, not avoided by the search;
+/// Algorithm 1 refuses a path with one).
 
 #include <cstddef>
 #include <cstdint>
@@ -73,7 +74,8 @@ struct DmgPath {
   double rotation = 0.0;               ///< total turning [rad]
   std::size_t obstacle_crossings = 0;  ///< edges that cross an obstacle (kPenalize only)
   /// Turns in place during which the gripper touches an obstacle of the query (checked at the
-  /// angle samples the turn passes; reported, not avoided: DMG nodes carry no angle state).
+  /// angle samples the turn passes; not avoided by the search, as DMG nodes carry no angle state;
+  /// Algorithm 1 refuses a path with one).
   std::size_t blocked_turns = 0;
 
   /// The paper's path.SIZE: the number of nodes on the path.
