@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 
 #include <wrench_balancing/core/assert.hpp>
@@ -74,7 +75,11 @@ StandardPlanner::StandardPlanner(const StandardPlannerConfig& config)
   }
   config_.multistart.validate();
   config_.solver.validate();
-  objects_.add_objects(config_.known_objects);
+  if (!(config_.object_clearance >= 0.0) || !std::isfinite(config_.object_clearance)) {
+    throw_invalid_argument("StandardPlannerConfig", "object_clearance", config_.object_clearance,
+                           "must be non-negative and finite");
+  }
+  objects_.add_objects(config_.known_objects, config_.object_clearance);
   reach_regions_ = config_.regions;
 }
 
@@ -91,9 +96,38 @@ bool StandardPlanner::reachable_target(int arm, const Vector2& p) const {
   return planning::select_target(dmg_, p, search, &reach_[k(arm)]->forbidden).status == Status::kOk;
 }
 
-bool StandardPlanner::forbid_near(int arm, const Vector2& p) {
+planning::NodeMask& StandardPlanner::retry_mask(int arm) {
   planning::NodeMask& mask = retry_masks_[k(arm)];
-  if (in_hand_problem_.forbidden[k(arm)] != &mask) mask = reach_[k(arm)]->forbidden;
+  if (in_hand_problem_.forbidden[k(arm)] != &mask) {
+    mask = reach_[k(arm)] != nullptr ? reach_[k(arm)]->forbidden
+                                     : planning::NodeMask(dmg_.num_nodes());
+    in_hand_problem_.forbidden[k(arm)] = &mask;
+  }
+  return mask;
+}
+
+bool StandardPlanner::forbid_blocked_turns() {
+  bool any = false;
+  for (const planning::InHandCandidate& c : last_in_hand_.candidates) {
+    for (int i = 0; i < 2; ++i) {
+      const std::uint32_t n = c.paths[k(i)].blocked_turn_node;
+      if (!c.paths[k(i)].ok() || n == planning::DmgPath::kNoNode) continue;
+      if (n == last_in_hand_.starts[k(i)].node) continue;  // the start node is never masked
+      planning::NodeMask& mask = retry_mask(i);
+      const auto [first, last] = dmg_.nodes_at_grid_point(dmg_.node(n).grid_point);
+      for (std::uint32_t m = first; m < last; ++m) {
+        if (!mask.forbidden(m)) {
+          mask.forbid(m);
+          any = true;
+        }
+      }
+    }
+  }
+  return any;
+}
+
+bool StandardPlanner::forbid_near(int arm, const Vector2& p) {
+  planning::NodeMask& mask = retry_mask(arm);
   const std::size_t before = mask.count();
   dmg_.visit_grid_points_near(p, dmg_.options().resolution, [&](std::size_t g) {
     const auto [first, last] = dmg_.nodes_at_grid_point(g);
@@ -252,11 +286,25 @@ std::unique_ptr<BalancePlan> StandardPlanner::plan(const PlanRequest& request) {
     t0 = Clock::now();
     last_in_hand_ = planning::find_in_hand_paths(dmg_, in_hand, config_.in_hand, workspace_);
     plan->dmg_ms += ms_since(t0);
+    // A turn in place into an obstacle: the search has no angle state to route around it, so
+    // Algorithm 1 runs again without the nodes where it happened (within the retry budget).
+    if (last_in_hand_.status == Status::kNoPath &&
+        plan->reach_retries + plan->turn_retries < config_.reach_retries &&
+        forbid_blocked_turns()) {
+      ++plan->turn_retries;
+      continue;
+    }
     if (last_in_hand_.status != Status::kOk) {
-      return fail(last_in_hand_.status, "Algorithm 1: " + last_in_hand_.message +
-                                            (attempt > 0 ? " (after " + std::to_string(attempt) +
-                                                               " paths the IK refused part-way)"
-                                                         : std::string()));
+      std::string after;
+      if (plan->reach_retries > 0) {
+        after +=
+            " (after " + std::to_string(plan->reach_retries) + " paths the IK refused part-way)";
+      }
+      if (plan->turn_retries > 0) {
+        after += " (after " + std::to_string(plan->turn_retries) +
+                 " replans without nodes where a turn in place touched an obstacle)";
+      }
+      return fail(last_in_hand_.status, "Algorithm 1: " + last_in_hand_.message + after);
     }
     plan->obstacle_crossings =
         last_in_hand_.paths[0].obstacle_crossings + last_in_hand_.paths[1].obstacle_crossings;

@@ -371,6 +371,7 @@ void clear_path(DmgPath& out) noexcept {
   out.cost = out.length = out.rotation = 0.0;
   out.obstacle_crossings = 0;
   out.blocked_turns = 0;
+  out.blocked_turn_node = DmgPath::kNoNode;
 }
 
 /// The edge joining nodes a and b (they are adjacent on a found path).
@@ -414,7 +415,9 @@ void extract_path(const Dmg& graph, std::uint32_t start, double start_theta, std
         const double target = allowed.nearest(theta);
         double turn = 0.0;
         out.rotation += append_turn(out.waypoints, n.p, theta, target, n.angles, &turn);
-        if (DijkstraAccess::turn_blocked(graph, workspace, n.p, theta, turn)) ++out.blocked_turns;
+        if (DijkstraAccess::turn_blocked(graph, workspace, n.p, theta, turn)) {
+          if (out.blocked_turns++ == 0) out.blocked_turn_node = out.nodes[i];
+        }
         theta = target;
       }
     }
@@ -425,7 +428,9 @@ void extract_path(const Dmg& graph, std::uint32_t start, double start_theta, std
   const double arrive = last.angles.nearest(goal_theta);
   double turn = 0.0;
   out.rotation += append_turn(out.waypoints, last.p, theta, arrive, last.angles, &turn);
-  if (DijkstraAccess::turn_blocked(graph, workspace, last.p, theta, turn)) ++out.blocked_turns;
+  if (DijkstraAccess::turn_blocked(graph, workspace, last.p, theta, turn)) {
+    if (out.blocked_turns++ == 0) out.blocked_turn_node = out.nodes.back();
+  }
   out.status = Status::kOk;
 }
 

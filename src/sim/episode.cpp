@@ -49,6 +49,7 @@ RequestRecord request_record(const pipeline::Balancer& balancer) {
   record.report = balancer.report();
   if (const pipeline::BalancePlan* plan = balancer.last_plan()) {
     record.plan_message = plan->message;
+    record.plan_status = plan->status;
     if (plan->status == Status::kOk) {
       record.paths = plan->paths;
       record.order = plan->order;

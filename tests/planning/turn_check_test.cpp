@@ -79,6 +79,19 @@ TEST(TurnCheck, BlockedTurnsMatchFootprintIntersections) {
     std::size_t expected = 0;
     for (bool t : truth) expected += t ? 1u : 0u;
     EXPECT_EQ(path.blocked_turns, expected) << "trial " << trial;
+    // The first blocked turn's node is named, for a replan without it.
+    if (expected == 0) {
+      EXPECT_EQ(path.blocked_turn_node, DmgPath::kNoNode);
+    } else {
+      ASSERT_NE(path.blocked_turn_node, DmgPath::kNoNode);
+      const Vector2& p = dmg.node(path.blocked_turn_node).p;
+      bool turns_there = false;
+      for (std::size_t i = 1; i < path.waypoints.size(); ++i) {
+        turns_there = turns_there || ((path.waypoints[i].p_T - p).norm() < 1e-12 &&
+                                      (path.waypoints[i - 1].p_T - p).norm() < 1e-12);
+      }
+      EXPECT_TRUE(turns_there) << "trial " << trial;
+    }
     turns += static_cast<int>(truth.size());
     blocked += static_cast<int>(expected);
   }

@@ -69,6 +69,8 @@ struct BalancePlan {
   double reach_ms = 0.0;  ///< part of total_ms spent on reach (0 when cached)
   /// Paths the IK refused part-way and Algorithm 1 replanned without (StandardPlanner).
   int reach_retries = 0;
+  /// Times Algorithm 1 ran again without the nodes where a turn in place touched an obstacle.
+  int turn_retries = 0;
   /// Problem 1's optimum was out of reach, so it was solved again on the reachable regions.
   bool regions_cut_to_reach = false;
   /// Edges of the paths that cross an obstacle, and turns in place that touch one (the DMG's

@@ -36,6 +36,11 @@ struct StandardPlannerConfig {
   model::GripperModel gripper = model::GripperModel::yumi_smart_gripper();
   /// Objects the planner knows about (e.g. seen by the camera): DMG obstacles.
   std::vector<model::PlacedObject> known_objects;
+  /// How far the planned finger and palm stay from every known object [m] (their footprints
+  /// grown by it, planning::grown_hull). Executed contacts follow the planned ones only within
+  /// the arm's tracking (joint-space interpolation between IK waypoints): with 0, paths that the
+  /// planner keeps 0.03-0.07 mm clear touched the objects in 3 of 200 sweep episodes.
+  double object_clearance = 0.002;
   optimization::BalancingWeights weights;
   /// With beta = 0, Problem 1 is solved with beta = torque_tie_break * alpha
   /// (optimization::with_torque_tie_break); 0 (default) solves `weights` exactly.
@@ -56,7 +61,9 @@ struct StandardPlannerConfig {
   bool use_reach = true;
   motion::ReachOptions reach;
   /// With reach: how many times a path the IK refuses part-way is replanned without the nodes
-  /// near where it failed (BalancePlan::reach_retries counts them).
+  /// near where it failed (BalancePlan::reach_retries counts them). Also how many times
+  /// Algorithm 1 is run again without the nodes where a candidate's turn in place touched an
+  /// obstacle (BalancePlan::turn_retries).
   int reach_retries = 8;
   optimization::MultiStartOptions multistart;
   optimization::SolverOptions solver;
@@ -109,6 +116,11 @@ class StandardPlanner final : public BalancePlanner {
   /// Forbids `arm` the nodes within one DMG cell of p (into retry_masks_, copied from its reach
   /// mask on first use in a request). False when nothing new was forbidden.
   bool forbid_near(int arm, const Vector2& p);
+  /// The arm's retry mask, started from its reach mask (or all allowed) on first use in a request.
+  planning::NodeMask& retry_mask(int arm);
+  /// After Algorithm 1 found no plan: forbids, per arm, the nodes at the grid point of every
+  /// blocked turn of its candidates (not its start node). False when nothing new was forbidden.
+  bool forbid_blocked_turns();
 
   static void track_loads(const PlanRequest& request, const std::array<int, 2>& order,
                           const std::array<const planning::ContactPath*, 2>& moves,

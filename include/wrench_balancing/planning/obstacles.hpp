@@ -37,17 +37,23 @@ enum class ObstaclePolicy {
   kPenalize  ///< the paper's choice: the edge's cost is multiplied by `penalty_factor`
 };
 
+/// The convex hull of `polygon` grown by `clearance` [m]: it contains every point within
+/// `clearance` of the polygon (edges moved out by it, corners mitred, a corner turning by more
+/// than 90 degrees with two mitres) and no point farther than sqrt(2) x clearance from the hull.
+/// clearance = 0 gives the hull.
+model::Polygon2 grown_hull(const model::Polygon2& polygon, double clearance);
+
 /// A set of obstacles for one query.
 class ObstacleSet {
  public:
   /// Adds an arbitrary footprint [m].
   void add(std::string name, ObstacleKind kind, model::Polygon2 footprint);
-  /// Adds an object standing on the tray's top face.
-  void add_object(const model::PlacedObject& object) {
-    add(object.name, ObstacleKind::kObject, object.footprint);
-  }
-  void add_objects(const std::vector<model::PlacedObject>& objects) {
-    for (const auto& o : objects) add_object(o);
+  /// Adds an object standing on the tray's top face; with a clearance [m], its footprint's
+  /// convex hull grown by it (grown_hull()), so that paths keep that far from it.
+  /// @throws std::invalid_argument for a negative or non-finite clearance.
+  void add_object(const model::PlacedObject& object, double clearance = 0.0);
+  void add_objects(const std::vector<model::PlacedObject>& objects, double clearance = 0.0) {
+    for (const auto& o : objects) add_object(o, clearance);
   }
   /// ADDGRIPPEROBSTACLE: the holding gripper's finger body and palm at grasp (p, theta), grown
   /// by `clearance` [m].

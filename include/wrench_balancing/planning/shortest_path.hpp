@@ -77,6 +77,10 @@ struct DmgPath {
   /// angle samples the turn passes; not avoided by the search, as DMG nodes carry no angle state;
   /// Algorithm 1 refuses a path with one).
   std::size_t blocked_turns = 0;
+  /// The node of the first blocked turn (kNoNode when there is none), for a caller that replans
+  /// without it (StandardPlanner).
+  std::uint32_t blocked_turn_node = kNoNode;
+  static constexpr std::uint32_t kNoNode = std::numeric_limits<std::uint32_t>::max();
 
   /// The paper's path.SIZE: the number of nodes on the path.
   std::size_t size() const noexcept { return nodes.size(); }

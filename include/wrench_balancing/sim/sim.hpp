@@ -8,4 +8,5 @@
 #include <wrench_balancing/scenario/scenario.hpp>
 #include <wrench_balancing/sim/episode.hpp>
 #include <wrench_balancing/sim/run_configuration.hpp>
+#include <wrench_balancing/sim/sweep.hpp>
 #include <wrench_balancing/wrench_balancing.hpp>
