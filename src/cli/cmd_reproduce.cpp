@@ -261,6 +261,22 @@ void run_reproduce(const ReproduceArguments& args) {
                           (req.plan_message.empty() ? "" : ": " + req.plan_message));
       }
       j["not_executed_reasons"] = reasons;
+      // The same runs with what they started from: run index, objects and initial grasps.
+      Json refused_runs = Json::array();
+      for (std::size_t n = 0; n < r.episodes.size(); ++n) {
+        const sim::EpisodeResult& ep = r.episodes[n];
+        if (ep.requests.empty() || ep.outcome == sim::EpisodeOutcome::kBalanced) continue;
+        Json objects = Json::array();
+        for (const model::PlacedObject& o : ep.initial_truth.objects) {
+          objects.push_back({{"name", o.name}, {"com", to_json_array(o.com)}, {"mass_kg", o.mass}});
+        }
+        Json grasps = Json::array();
+        for (const planning::ContactWaypoint& c : ep.initial_truth.contacts) {
+          grasps.push_back({c.p_T.x(), c.p_T.y(), c.theta});
+        }
+        refused_runs.push_back({{"run", n}, {"objects", objects}, {"initial_grasps", grasps}});
+      }
+      j["not_executed_runs"] = refused_runs;
       out.push_back(j);
     }
     print_json(std::cout, out);

@@ -79,6 +79,7 @@ StandardPlanner::StandardPlanner(const StandardPlannerConfig& config)
     throw_invalid_argument("StandardPlannerConfig", "object_clearance", config_.object_clearance,
                            "must be non-negative and finite");
   }
+  object_clearances_.assign(config_.known_objects.size(), config_.object_clearance);
   objects_.add_objects(config_.known_objects, config_.object_clearance);
   reach_regions_ = config_.regions;
 }
@@ -93,7 +94,8 @@ double StandardPlanner::grasp_search_distance() const noexcept {
 bool StandardPlanner::reachable_target(int arm, const Vector2& p) const {
   if (reach_[k(arm)] == nullptr) return true;
   const double search = grasp_search_distance();
-  return planning::select_target(dmg_, p, search, &reach_[k(arm)]->forbidden).status == Status::kOk;
+  return planning::select_target(dmg_, p, search, &reach_[k(arm)]->forbidden, nullptr, &objects_)
+             .status == Status::kOk;
 }
 
 planning::NodeMask& StandardPlanner::retry_mask(int arm) {
@@ -135,6 +137,26 @@ bool StandardPlanner::forbid_near(int arm, const Vector2& p) {
     return false;  // every grid point within the distance
   });
   return mask.count() > before;
+}
+
+void StandardPlanner::update_objects(const PlanRequest& request) {
+  std::vector<double> clearances(config_.known_objects.size(), config_.object_clearance);
+  for (std::size_t o = 0; o < clearances.size(); ++o) {
+    const model::Polygon2& footprint = config_.known_objects[o].footprint;
+    for (int i = 0; i < 2; ++i) {
+      const planning::ContactWaypoint& g = request.grasps[k(i)];
+      const double gap = std::min(
+          planning::distance(planning::finger_shape(config_.gripper, g.p_T, g.theta), footprint),
+          planning::distance(planning::palm_shape(config_.gripper, g.p_T, g.theta), footprint));
+      clearances[o] = std::min(clearances[o], std::max(0.0, gap - 1e-4));
+    }
+  }
+  if (clearances == object_clearances_) return;
+  object_clearances_ = clearances;
+  objects_ = planning::ObstacleSet{};
+  for (std::size_t o = 0; o < clearances.size(); ++o) {
+    objects_.add_object(config_.known_objects[o], clearances[o]);
+  }
 }
 
 void StandardPlanner::update_reach(const PlanRequest& request, BalancePlan& plan) {
@@ -206,8 +228,10 @@ std::unique_ptr<BalancePlan> StandardPlanner::plan(const PlanRequest& request) {
   plan->before =
       predict_balance(request.grasps[0].p_T, request.grasps[1].p_T, request.p_com, request.f_com);
 
-  // 0. Each arm's reach at this tray pose (cached while the pose and the IK branch hold).
+  // 0. Each arm's reach at this tray pose (cached while the pose and the IK branch hold), and the
+  // objects grown by their clearances.
   update_reach(request, *plan);
+  update_objects(request);
 
   // 1. Problem 1 (eq. 10), started from the current grasps among the other starts; or the
   // caller's targets.
@@ -267,7 +291,7 @@ std::unique_ptr<BalancePlan> StandardPlanner::plan(const PlanRequest& request) {
     const double search = grasp_search_distance();
     for (const Vector2& p : targets) {
       const planning::NodeGrasp g =
-          planning::select_target(dmg_, p, search, &reach_[k(i)]->forbidden);
+          planning::select_target(dmg_, p, search, &reach_[k(i)]->forbidden, nullptr, &objects_);
       if (g.status == Status::kOk &&
           motion::turn_reachable(yumi_, static_cast<planning::Arm>(i), dmg_, *reach_[k(i)],
                                  config_.tray.thickness, g.node, g.theta, config_.reach)) {

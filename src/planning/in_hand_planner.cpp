@@ -169,7 +169,7 @@ bool locate_nodes(const Dmg& dmg, const InHandProblem& problem, double search, I
     bool any = false;
     for (std::size_t arm = 0; arm < 2; ++arm) {
       target_nodes[arm][t] = select_target(dmg, problem.targets[t], search, problem.forbidden[arm],
-                                           problem.reach_angles[arm]);
+                                           problem.reach_angles[arm], problem.objects);
       any = any || target_nodes[arm][t].status == Status::kOk;
     }
     if (!any) {
@@ -178,6 +178,9 @@ bool locate_nodes(const Dmg& dmg, const InHandProblem& problem, double search, I
         << problem.targets[t].y() << ") m has no DMG node within " << search << " m"
         << (problem.forbidden[0] != nullptr || problem.forbidden[1] != nullptr
                 ? " that an arm can reach"
+                : "")
+        << (problem.objects != nullptr && !problem.objects->empty()
+                ? " with the gripper clear of the objects"
                 : "");
       plan.status = Status::kInfeasible;
       plan.message = m.str();

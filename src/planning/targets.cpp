@@ -27,7 +27,8 @@ NodeGrasp locate_grasp(const Dmg& dmg, const Grasp& grasp, double max_distance) 
 }
 
 NodeGrasp select_target(const Dmg& dmg, const Vector2& p_star, double max_distance,
-                        const NodeMask* forbidden, const std::vector<double>* angles) {
+                        const NodeMask* forbidden, const std::vector<double>* angles,
+                        const ObstacleSet* objects) {
   NodeGrasp out;
   if (!p_star.allFinite() || !std::isfinite(max_distance)) {
     out.status = Status::kInvalidInput;
@@ -37,6 +38,11 @@ NodeGrasp select_target(const Dmg& dmg, const Vector2& p_star, double max_distan
   const Vector2 inward = -outline.edge_outward_normal(outline.closest_edge(p_star));
   const double normal_angle = std::atan2(inward.y(), inward.x());
   const auto K = static_cast<std::uint32_t>(dmg.options().angle_samples);
+  auto touches_object = [&](const Vector2& p, double theta) {
+    if (objects == nullptr || objects->empty()) return false;
+    return objects->hits(finger_shape(dmg.gripper(), p, theta)) ||
+           objects->hits(palm_shape(dmg.gripper(), p, theta));
+  };
   dmg.visit_grid_points_near(p_star, max_distance, [&](std::size_t g) {
     const auto [first, last] = dmg.nodes_at_grid_point(g);
     double best = -std::numeric_limits<double>::infinity();
@@ -44,10 +50,12 @@ NodeGrasp select_target(const Dmg& dmg, const Vector2& p_star, double max_distan
     bool found = false;
     for (std::uint32_t n = first; n < last; ++n) {
       if (forbidden != nullptr && forbidden->forbidden(n)) continue;
-      found = true;
       const DmgNode& node = dmg.node(n);
+      if (angles != nullptr && touches_object(node.p, (*angles)[n])) continue;
       for (std::uint32_t s = 0; s < node.samples.count; ++s) {
         const double theta = dmg.sample_angle((node.samples.first + s) % K);
+        if (touches_object(node.p, theta)) continue;
+        found = true;
         const double c = distance(palm_shape(dmg.gripper(), node.p, theta), outline);
         const double tie = angular_distance(theta, normal_angle);
         if (c > best + 1e-12 || (std::abs(c - best) <= 1e-12 && tie < best_tie)) {
@@ -59,7 +67,7 @@ NodeGrasp select_target(const Dmg& dmg, const Vector2& p_star, double max_distan
         }
       }
     }
-    if (!found) return false;  // every node here is forbidden: try the next grid point
+    if (!found) return false;  // every node here is forbidden or blocked: the next grid point
     if (angles != nullptr) {
       out.theta = wrap_angle((*angles)[out.node]);
       out.clearance = distance(palm_shape(dmg.gripper(), dmg.node(out.node).p, out.theta), outline);

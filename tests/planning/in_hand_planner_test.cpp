@@ -209,6 +209,43 @@ TEST(InHandPlanner, ABlockedSlideToTheExactTargetEndsAtTheGoalNode) {
   }
 }
 
+TEST(InHandPlanner, ATargetWhereNoGripperFitsBesideAnObjectMovesToANodeWhereOneDoes) {
+  // Problem 1 does not know the objects: p1* = (-0.124, -0.004) next to a box whose left side is
+  // at x = -0.121. At its nearest grid points (x = -0.125) the fingertips (6 mm beyond the
+  // contact) reach into the box at every angle; one column out (x = -0.135), 11 mm away, they
+  // clear it by 8 mm.
+  const Dmg& dmg = paper_dmg();
+  InHandProblem pr = problem({Vector2(-0.135, 0.045), 0.0}, {Vector2(0.135, -0.005), kPi},
+                             Vector2(-0.124, -0.004), Vector2(0.135, -0.005));
+  const double box_x0 = -0.121;
+  ObstacleSet objects;
+  objects.add("box", ObstacleKind::kObject,
+              model::Polygon2::rectangle(box_x0, -0.03, -0.08, 0.02, "box"));
+  pr.objects = &objects;
+  PlannerOptions options;
+  options.mode = OrderingMode::kPaper;
+  InHandWorkspace ws;
+  const InHandPlan plan = find_in_hand_paths(dmg, pr, options, ws);
+  ASSERT_EQ(plan.status, Status::kOk) << plan.message;
+  const ContactWaypoint& end = plan.contact_paths[0].back();
+  EXPECT_LE((end.p_T - pr.targets[0]).norm(), 1.5 * dmg.options().resolution);
+  // Truth: the finger body's rectangle (tips 6 mm beyond the contact, joint 46 mm behind it,
+  // 20 mm wide) at every contact is clear of the box.
+  for (const ContactWaypoint& w : plan.contact_paths[0]) {
+    const Vector2 u(std::cos(w.theta), std::sin(w.theta)), side(-u.y(), u.x());
+    double x_max = -1.0, y_min = 1.0, y_max = -1.0;
+    for (double along : {-0.046, 0.006}) {
+      for (double across : {-0.01, 0.01}) {
+        const Vector2 c = w.p_T + along * u + across * side;
+        x_max = std::max(x_max, c.x());
+        y_min = std::min(y_min, c.y());
+        y_max = std::max(y_max, c.y());
+      }
+    }
+    EXPECT_FALSE(x_max >= box_x0 && y_max >= -0.03 && y_min <= 0.02) << w.p_T.transpose();
+  }
+}
+
 TEST(InHandPlanner, UngraspableStartOrTargetIsInfeasible) {
   const Dmg& dmg = paper_dmg();
   InHandWorkspace ws;

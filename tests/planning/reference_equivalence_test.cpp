@@ -171,7 +171,17 @@ TEST_F(ReferenceEquivalence, Algorithm1SameStatusCostsSizesAndChoice) {
     // Beyond the paper, Algorithm 1 refuses a candidate whose path crosses an obstacle or turns
     // into one (InHandCandidate::blocked); the reference keeps it. Such trials are compared only
     // in that: a crossing refused here is a crossing in the reference's path too.
+    // Its target nodes also avoid angles at which the gripper touches an object; where that
+    // changed a target, the trial is not compared either.
     bool obstructed = false;
+    for (std::size_t k = 0; k < 4; ++k) {
+      for (std::size_t i = 0; i < 2; ++i) {
+        const NodeGrasp& g = plan.candidates[k].goals[i];
+        const auto& rg = ref.candidates[k].goals[i];
+        obstructed = obstructed || g.status != rg.status ||
+                     (g.status == Status::kOk && (g.node != rg.node || g.theta != rg.theta));
+      }
+    }
     for (std::size_t k = 0; k < 4; ++k) {
       const InHandCandidate& c = plan.candidates[k];
       if (c.blocked.empty()) continue;

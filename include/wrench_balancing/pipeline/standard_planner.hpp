@@ -39,7 +39,9 @@ struct StandardPlannerConfig {
   /// How far the planned finger and palm stay from every known object [m] (their footprints
   /// grown by it, planning::grown_hull). Executed contacts follow the planned ones only within
   /// the arm's tracking (joint-space interpolation between IK waypoints): with 0, paths that the
-  /// planner keeps 0.03-0.07 mm clear touched the objects in 3 of 200 sweep episodes.
+  /// planner keeps 0.03-0.07 mm clear touched the objects in 3 of 200 sweep episodes. A gripper
+  /// that already stands closer to an object than this gets, for that object and request, its
+  /// current gap less 0.1 mm, so that it can move away at all.
   double object_clearance = 0.002;
   optimization::BalancingWeights weights;
   /// With beta = 0, Problem 1 is solved with beta = torque_tie_break * alpha
@@ -96,7 +98,8 @@ class StandardPlanner final : public BalancePlanner {
   /// Algorithm 1's problem and answer of the last plan() call.
   const planning::InHandProblem& last_in_hand_problem() const noexcept { return in_hand_problem_; }
   const planning::InHandPlan& last_in_hand() const noexcept { return last_in_hand_; }
-  /// The objects the planner avoids (StandardPlannerConfig::known_objects).
+  /// The objects the planner avoids (StandardPlannerConfig::known_objects, grown by the last
+  /// request's clearances).
   const planning::ObstacleSet& objects() const noexcept { return objects_; }
   /// Reach floods computed so far per arm (the cache keeps them while the pose holds).
   std::array<int, 2> reach_floods() const noexcept { return reach_cache_.floods(); }
@@ -121,6 +124,9 @@ class StandardPlanner final : public BalancePlanner {
   /// After Algorithm 1 found no plan: forbids, per arm, the nodes at the grid point of every
   /// blocked turn of its candidates (not its start node). False when nothing new was forbidden.
   bool forbid_blocked_turns();
+  /// objects_ for `request`: each known object grown by object_clearance, or by less where a
+  /// gripper already stands closer to it (rebuilt only when a clearance changes).
+  void update_objects(const PlanRequest& request);
 
   static void track_loads(const PlanRequest& request, const std::array<int, 2>& order,
                           const std::array<const planning::ContactPath*, 2>& moves,
@@ -131,6 +137,7 @@ class StandardPlanner final : public BalancePlanner {
   motion::YumiModel yumi_;
   planning::InHandWorkspace workspace_;
   planning::ObstacleSet objects_;
+  std::vector<double> object_clearances_;  ///< per known object, what objects_ was grown by
   motion::ReachCache reach_cache_;
   std::array<const motion::ArmReach*, 2> reach_{nullptr, nullptr};  ///< this request's, or null
   std::array<int, 2> regions_floods_{-1, -1};         ///< floods the cut regions were made from

@@ -12,6 +12,7 @@
 #include <wrench_balancing/core/types.hpp>
 #include <wrench_balancing/planning/dmg.hpp>
 #include <wrench_balancing/planning/node_mask.hpp>
+#include <wrench_balancing/planning/obstacles.hpp>
 
 namespace wrench_balancing::planning {
 
@@ -42,9 +43,12 @@ NodeGrasp locate_grasp(const Dmg& dmg, const Grasp& grasp, double max_distance);
 /// reach, motion/reach_map.hpp) are skipped, and so are grid points with no other node; null
 /// allows every node. With `angles` (one per node, e.g. the angle at which the arm is known to
 /// reach it), the chosen node's angle is angles[node] instead of the clearance-maximising one.
-/// `forbidden` and `angles` must cover the DMG's nodes.
+/// `forbidden` and `angles` must cover the DMG's nodes. With `objects`, an angle at which the
+/// finger body or palm touches one is never chosen (Problem 1 does not know the objects, so p*
+/// may lie where no gripper fits: the target is then the nearest grid point where one does).
 NodeGrasp select_target(const Dmg& dmg, const Vector2& p_star, double max_distance,
                         const NodeMask* forbidden = nullptr,
-                        const std::vector<double>* angles = nullptr);
+                        const std::vector<double>* angles = nullptr,
+                        const ObstacleSet* objects = nullptr);
 
 }  // namespace wrench_balancing::planning
