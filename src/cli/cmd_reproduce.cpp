@@ -263,7 +263,8 @@ void run_reproduce(const ReproduceArguments& args) {
                           (req.plan_message.empty() ? "" : ": " + req.plan_message));
       }
       j["not_executed_reasons"] = reasons;
-      // Every run that did not end balanced, with its seed: `make_run` rebuilds its scenario.
+      // Every run that did not end balanced, with its seed (`make_run` rebuilds its scenario),
+      // what it started from (objects, initial grasps [x, y, theta]) and how it ended.
       Json unbalanced = Json::array();
       int collisions = 0, dropped = 0;
       for (std::size_t run = 0; run < r.episodes.size(); ++run) {
@@ -277,6 +278,16 @@ void run_reproduce(const ReproduceArguments& args) {
         u["reason"] = ep.requests.empty() ? "" : std::string(ep.requests.back().report.reason);
         u["collisions"] = ep.final_truth.collisions;
         if (ep.final_truth.collisions > 0) u["last_collision"] = ep.final_truth.last_collision;
+        Json objects = Json::array();
+        for (const model::PlacedObject& o : ep.initial_truth.objects) {
+          objects.push_back({{"name", o.name}, {"com", to_json_array(o.com)}, {"mass_kg", o.mass}});
+        }
+        Json grasps = Json::array();
+        for (const planning::ContactWaypoint& c : ep.initial_truth.contacts) {
+          grasps.push_back({c.p_T.x(), c.p_T.y(), c.theta});
+        }
+        u["objects"] = objects;
+        u["initial_grasps"] = grasps;
         unbalanced.push_back(u);
       }
       j["collisions"] = collisions;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 
 #include <wrench_balancing/core/assert.hpp>
@@ -74,7 +75,12 @@ StandardPlanner::StandardPlanner(const StandardPlannerConfig& config)
   }
   config_.multistart.validate();
   config_.solver.validate();
-  objects_.add_objects(config_.known_objects);
+  if (!(config_.object_clearance >= 0.0) || !std::isfinite(config_.object_clearance)) {
+    throw_invalid_argument("StandardPlannerConfig", "object_clearance", config_.object_clearance,
+                           "must be non-negative and finite");
+  }
+  object_clearances_.assign(config_.known_objects.size(), config_.object_clearance);
+  objects_.add_objects(config_.known_objects, config_.object_clearance);
   reach_regions_ = config_.regions;
 }
 
@@ -88,12 +94,42 @@ double StandardPlanner::grasp_search_distance() const noexcept {
 bool StandardPlanner::reachable_target(int arm, const Vector2& p) const {
   if (reach_[k(arm)] == nullptr) return true;
   const double search = grasp_search_distance();
-  return planning::select_target(dmg_, p, search, &reach_[k(arm)]->forbidden).status == Status::kOk;
+  return planning::select_target(dmg_, p, search, &reach_[k(arm)]->forbidden, nullptr, &objects_)
+             .status == Status::kOk;
+}
+
+planning::NodeMask& StandardPlanner::retry_mask(int arm) {
+  planning::NodeMask& mask = retry_masks_[k(arm)];
+  if (in_hand_problem_.forbidden[k(arm)] != &mask) {
+    mask = reach_[k(arm)] != nullptr ? reach_[k(arm)]->forbidden
+                                     : planning::NodeMask(dmg_.num_nodes());
+    in_hand_problem_.forbidden[k(arm)] = &mask;
+  }
+  return mask;
+}
+
+bool StandardPlanner::forbid_blocked_turns() {
+  bool any = false;
+  for (const planning::InHandCandidate& c : last_in_hand_.candidates) {
+    for (int i = 0; i < 2; ++i) {
+      const std::uint32_t n = c.paths[k(i)].blocked_turn_node;
+      if (!c.paths[k(i)].ok() || n == planning::DmgPath::kNoNode) continue;
+      if (n == last_in_hand_.starts[k(i)].node) continue;  // the start node is never masked
+      planning::NodeMask& mask = retry_mask(i);
+      const auto [first, last] = dmg_.nodes_at_grid_point(dmg_.node(n).grid_point);
+      for (std::uint32_t m = first; m < last; ++m) {
+        if (!mask.forbidden(m)) {
+          mask.forbid(m);
+          any = true;
+        }
+      }
+    }
+  }
+  return any;
 }
 
 bool StandardPlanner::forbid_near(int arm, const Vector2& p) {
-  planning::NodeMask& mask = retry_masks_[k(arm)];
-  if (in_hand_problem_.forbidden[k(arm)] != &mask) mask = reach_[k(arm)]->forbidden;
+  planning::NodeMask& mask = retry_mask(arm);
   const std::size_t before = mask.count();
   dmg_.visit_grid_points_near(p, dmg_.options().resolution, [&](std::size_t g) {
     const auto [first, last] = dmg_.nodes_at_grid_point(g);
@@ -101,6 +137,26 @@ bool StandardPlanner::forbid_near(int arm, const Vector2& p) {
     return false;  // every grid point within the distance
   });
   return mask.count() > before;
+}
+
+void StandardPlanner::update_objects(const PlanRequest& request) {
+  std::vector<double> clearances(config_.known_objects.size(), config_.object_clearance);
+  for (std::size_t o = 0; o < clearances.size(); ++o) {
+    const model::Polygon2& footprint = config_.known_objects[o].footprint;
+    for (int i = 0; i < 2; ++i) {
+      const planning::ContactWaypoint& g = request.grasps[k(i)];
+      const double gap = std::min(
+          planning::distance(planning::finger_shape(config_.gripper, g.p_T, g.theta), footprint),
+          planning::distance(planning::palm_shape(config_.gripper, g.p_T, g.theta), footprint));
+      clearances[o] = std::min(clearances[o], std::max(0.0, gap - 1e-4));
+    }
+  }
+  if (clearances == object_clearances_) return;
+  object_clearances_ = clearances;
+  objects_ = planning::ObstacleSet{};
+  for (std::size_t o = 0; o < clearances.size(); ++o) {
+    objects_.add_object(config_.known_objects[o], clearances[o]);
+  }
 }
 
 void StandardPlanner::update_reach(const PlanRequest& request, BalancePlan& plan) {
@@ -172,8 +228,10 @@ std::unique_ptr<BalancePlan> StandardPlanner::plan(const PlanRequest& request) {
   plan->before =
       predict_balance(request.grasps[0].p_T, request.grasps[1].p_T, request.p_com, request.f_com);
 
-  // 0. Each arm's reach at this tray pose (cached while the pose and the IK branch hold).
+  // 0. Each arm's reach at this tray pose (cached while the pose and the IK branch hold), and the
+  // objects grown by their clearances.
   update_reach(request, *plan);
+  update_objects(request);
 
   // 1. Problem 1 (eq. 10), started from the current grasps among the other starts; or the
   // caller's targets.
@@ -233,7 +291,7 @@ std::unique_ptr<BalancePlan> StandardPlanner::plan(const PlanRequest& request) {
     const double search = grasp_search_distance();
     for (const Vector2& p : targets) {
       const planning::NodeGrasp g =
-          planning::select_target(dmg_, p, search, &reach_[k(i)]->forbidden);
+          planning::select_target(dmg_, p, search, &reach_[k(i)]->forbidden, nullptr, &objects_);
       if (g.status == Status::kOk &&
           motion::turn_reachable(yumi_, static_cast<planning::Arm>(i), dmg_, *reach_[k(i)],
                                  config_.tray.thickness, g.node, g.theta, config_.reach)) {
@@ -252,12 +310,30 @@ std::unique_ptr<BalancePlan> StandardPlanner::plan(const PlanRequest& request) {
     t0 = Clock::now();
     last_in_hand_ = planning::find_in_hand_paths(dmg_, in_hand, config_.in_hand, workspace_);
     plan->dmg_ms += ms_since(t0);
-    if (last_in_hand_.status != Status::kOk) {
-      return fail(last_in_hand_.status, "Algorithm 1: " + last_in_hand_.message +
-                                            (attempt > 0 ? " (after " + std::to_string(attempt) +
-                                                               " paths the IK refused part-way)"
-                                                         : std::string()));
+    // A turn in place into an obstacle: the search has no angle state to route around it, so
+    // Algorithm 1 runs again without the nodes where it happened (within the retry budget).
+    if (last_in_hand_.status == Status::kNoPath &&
+        plan->reach_retries + plan->turn_retries < config_.reach_retries &&
+        forbid_blocked_turns()) {
+      ++plan->turn_retries;
+      continue;
     }
+    if (last_in_hand_.status != Status::kOk) {
+      std::string after;
+      if (plan->reach_retries > 0) {
+        after +=
+            " (after " + std::to_string(plan->reach_retries) + " paths the IK refused part-way)";
+      }
+      if (plan->turn_retries > 0) {
+        after += " (after " + std::to_string(plan->turn_retries) +
+                 " replans without nodes where a turn in place touched an obstacle)";
+      }
+      return fail(last_in_hand_.status, "Algorithm 1: " + last_in_hand_.message + after);
+    }
+    plan->obstacle_crossings =
+        last_in_hand_.paths[0].obstacle_crossings + last_in_hand_.paths[1].obstacle_crossings;
+    plan->blocked_turns =
+        last_in_hand_.paths[0].blocked_turns + last_in_hand_.paths[1].blocked_turns;
     for (int i = 0; i < 2; ++i) {
       plan->paths[k(i)] = last_in_hand_.contact_paths[k(i)];
       plan->targets[k(i)] =

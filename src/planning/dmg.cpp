@@ -95,6 +95,24 @@ bool DexterousManipulationGraph::contact_on_tray(const Vector2& p) const noexcep
   return true;
 }
 
+bool DexterousManipulationGraph::segment_on_tray(const Vector2& a,
+                                                 const Vector2& b) const noexcept {
+  if (!contact_on_tray(a) || !contact_on_tray(b)) return false;
+  // Both ends are on the tray, so the segment leaves it only by crossing a boundary.
+  auto crosses = [&](const model::Polygon2& boundary) {
+    for (std::size_t j = 0; j < boundary.size(); ++j) {
+      if (model::segments_intersect(a, b, boundary.vertex(j), boundary.vertex(j + 1))) return true;
+    }
+    return false;
+  };
+  // A convex outline contains every segment between two of its points.
+  if (!outline_.use_convex && crosses(geometry_.tray.outline)) return false;
+  for (const auto& hole : geometry_.tray.holes) {
+    if (crosses(hole)) return false;
+  }
+  return true;
+}
+
 bool DexterousManipulationGraph::pose_clear(const Vector2& p, const Vector2& u,
                                             const Vector2& d) const noexcept {
   if (geometry_.tray.thickness > geometry_.gripper.max_opening) return false;
@@ -180,14 +198,14 @@ void DexterousManipulationGraph::build_nodes() {
   const auto K = static_cast<std::uint32_t>(options_.angle_samples);
   std::vector<char> feasible(K);
   point_begin_.assign(nx_ * ny_ + 1, 0);
-  const double reach_limit = geometry_.gripper.finger_length * (1.0 + 1e-9) + 1e-12;
+  const double reach_limit = geometry_.gripper.max_grasp_depth() * (1.0 + 1e-9) + 1e-12;
   for (std::size_t j = 0; j < ny_; ++j) {
     for (std::size_t i = 0; i < nx_; ++i) {
       const std::size_t g = j * nx_ + i;
       point_begin_[g] = static_cast<std::uint32_t>(nodes_.size());
       const Vector2 p = grid_position(i, j);
       if (!contact_on_tray(p)) continue;
-      // Deeper than the fingers reach: the palm's front edge (at p - finger_length u) lies
+      // Deeper than the fingers reach: the palm's front edge (at p - max_grasp_depth() u) lies
       // inside the outline for every angle, so no angle fits (skips the interior's tests).
       if (geometry_.tray.outline.distance_to_boundary(p) > reach_limit) continue;
       for (std::uint32_t k = 0; k < K; ++k) {
@@ -223,6 +241,7 @@ void DexterousManipulationGraph::try_edge(std::uint32_t a, std::uint32_t b, std:
   const auto K = static_cast<std::uint32_t>(options_.angle_samples);
   const Vector2 d = nb.p - na.p;
   std::fill(ok.begin(), ok.end(), 0);
+  if (!segment_on_tray(na.p, nb.p)) return;  // the contact would leave the tray part-way
   bool any = false;
   for (std::uint32_t s = 0; s < na.samples.count; ++s) {
     const std::uint32_t k = (na.samples.first + s) % K;
@@ -415,7 +434,7 @@ std::vector<model::Polygon2> graspable_band_pieces(const model::TrayModel& tray,
   gripper.validate();
   const model::Polygon2& outline = tray.outline;
   const std::size_t n = outline.size();
-  const double depth = gripper.finger_length;
+  const double depth = gripper.max_grasp_depth();
   std::vector<model::Polygon2> pieces;
   // Inward unit normals of the edges (counter-clockwise polygon: edge direction turned left).
   std::vector<Vector2> inward(n);

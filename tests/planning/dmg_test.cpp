@@ -34,18 +34,20 @@ TEST(Dmg, NodesFormABandNoDeeperThanTheFingerReaches) {
   const model::TrayModel tray = model::TrayModel::paper_tray();
   ASSERT_GT(dmg.num_nodes(), 300u);
   double max_depth = 0.0;
+  // The palm's front (the finger joints) lies finger_length - tip_beyond_tcp behind the contact.
+  const double reach = kGripper.finger_length - kGripper.tip_beyond_tcp;
   for (const DmgNode& n : dmg.nodes()) max_depth = std::max(max_depth, depth(tray, n.p));
-  EXPECT_LE(max_depth, kGripper.finger_length);
-  EXPECT_GT(max_depth, kGripper.finger_length - dmg.options().resolution);
+  EXPECT_LE(max_depth, reach);
+  EXPECT_GT(max_depth, reach - dmg.options().resolution);
   // Every grid point shallower than the reach has a node (straight approach fits).
   for (std::size_t j = 0; j < dmg.grid_ny(); ++j) {
     for (std::size_t i = 0; i < dmg.grid_nx(); ++i) {
       const Vector2 p = dmg.grid_position(i, j);
       const auto [first, last] = dmg.nodes_at_grid_point(j * dmg.grid_nx() + i);
-      if (depth(tray, p) < kGripper.finger_length - 1e-3) {
+      if (depth(tray, p) < reach - 1e-3) {
         EXPECT_GT(last, first) << p.transpose();
       }
-      if (depth(tray, p) > kGripper.finger_length) {
+      if (depth(tray, p) > reach) {
         EXPECT_EQ(last, first) << p.transpose();
       }
     }
@@ -54,7 +56,8 @@ TEST(Dmg, NodesFormABandNoDeeperThanTheFingerReaches) {
 
 TEST(Dmg, MidEdgeAngleSetMatchesTheClosedForm) {
   // At the middle of the bottom edge (y = -0.1) at depth d the palm clears the tray exactly when
-  // finger_length sin(theta) - palm_width / 2 |cos(theta)| > d.
+  // D sin(theta) - palm_width / 2 |cos(theta)| > d, with the palm's front D = finger_length -
+  // tip_beyond_tcp behind the contact.
   const Dmg& dmg = paper_dmg();
   const std::uint32_t K = static_cast<std::uint32_t>(dmg.options().angle_samples);
   int checked = 0;
@@ -63,9 +66,9 @@ TEST(Dmg, MidEdgeAngleSetMatchesTheClosedForm) {
     const double d = n.p.y() + 0.1;
     for (std::uint32_t k = 0; k < K; ++k) {
       const double t = dmg.sample_angle(k);
-      const bool expected =
-          kGripper.finger_length * std::sin(t) - 0.5 * kGripper.palm_width * std::abs(std::cos(t)) >
-          d;
+      const bool expected = (kGripper.finger_length - kGripper.tip_beyond_tcp) * std::sin(t) -
+                                0.5 * kGripper.palm_width * std::abs(std::cos(t)) >
+                            d;
       const bool got = (k + K - n.samples.first) % K < n.samples.count;
       EXPECT_EQ(got, expected) << "p = " << n.p.transpose() << ", theta = " << rad_to_deg(t);
     }
@@ -255,6 +258,79 @@ TEST(Dmg, WallsAcrossTheBandSplitItIntoComponentsWithStableIds) {
   EXPECT_EQ(a.component_sizes()[0], a.component_sizes()[1]);  // the tray's symmetry
 }
 
+/// True when some point of the segment [a, b] (sampled every 0.1 mm) lies in the open
+/// axis-aligned box (lo, hi).
+bool segment_enters_box(const Vector2& a, const Vector2& b, const Vector2& lo, const Vector2& hi) {
+  const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / 1e-4)));
+  for (int i = 0; i <= n; ++i) {
+    const Vector2 q = a + (static_cast<double>(i) / n) * (b - a);
+    if (q.x() > lo.x() && q.x() < hi.x() && q.y() > lo.y() && q.y() < hi.y()) return true;
+  }
+  return false;
+}
+
+/// The edge between the nodes at grid points p and q (any run), or nullptr.
+const DmgEdge* edge_between_points(const Dmg& dmg, const Vector2& p, const Vector2& q) {
+  for (const DmgEdge& e : dmg.edges()) {
+    const Vector2& a = dmg.node(e.a).p;
+    const Vector2& b = dmg.node(e.b).p;
+    if (((a - p).norm() < 1e-9 && (b - q).norm() < 1e-9) ||
+        ((a - q).norm() < 1e-9 && (b - p).norm() < 1e-9)) {
+      return &e;
+    }
+  }
+  return nullptr;
+}
+
+DmgOptions centimetre_grid() {
+  DmgOptions options;
+  options.resolution = 0.01;
+  return options;
+}
+
+TEST(Dmg, NoEdgeCutsAcrossAHoleBetweenGridPoints) {
+  // A 4 mm square hole at (0, -0.09), in the middle of four grid points of the 10 mm grid
+  // (x = +-0.005, y = -0.095 and -0.085): no grid point is in it, the four axis-aligned edges
+  // around it pass 3 mm from it, and both diagonals run through its centre.
+  model::TrayModel tray = model::TrayModel::paper_tray();
+  tray.holes.push_back(model::Polygon2::rectangle(-0.002, -0.092, 0.002, -0.088, "hole"));
+  const Dmg dmg = Dmg::build(tray, kGripper, centimetre_grid());
+  const Vector2 lo(-0.002, -0.092), hi(0.002, -0.088);
+  for (const DmgEdge& e : dmg.edges()) {
+    EXPECT_FALSE(segment_enters_box(dmg.node(e.a).p, dmg.node(e.b).p, lo, hi))
+        << dmg.node(e.a).p.transpose() << " -> " << dmg.node(e.b).p.transpose();
+  }
+  // The band stays connected around the hole.
+  EXPECT_NE(edge_between_points(dmg, Vector2(-0.005, -0.095), Vector2(0.005, -0.095)), nullptr);
+  EXPECT_NE(edge_between_points(dmg, Vector2(-0.005, -0.085), Vector2(0.005, -0.085)), nullptr);
+  EXPECT_EQ(edge_between_points(dmg, Vector2(-0.005, -0.095), Vector2(0.005, -0.085)), nullptr);
+}
+
+TEST(Dmg, NoEdgeCutsAcrossANotchInTheOutline) {
+  // A slot 2 mm wide and 30 mm deep cut into the -y edge at x = 0, between the grid columns
+  // x = +-0.005: a slide across it below y = -0.07 would take the contact off the tray.
+  model::TrayModel tray;
+  tray.outline = model::Polygon2({{-0.15, -0.10},
+                                  {-0.001, -0.10},
+                                  {-0.001, -0.07},
+                                  {0.001, -0.07},
+                                  {0.001, -0.10},
+                                  {0.15, -0.10},
+                                  {0.15, 0.10},
+                                  {-0.15, 0.10}},
+                                 "slotted tray");
+  const Dmg dmg = Dmg::build(tray, kGripper, centimetre_grid());
+  const Vector2 lo(-0.001, -0.10), hi(0.001, -0.07);
+  for (const DmgEdge& e : dmg.edges()) {
+    EXPECT_FALSE(segment_enters_box(dmg.node(e.a).p, dmg.node(e.b).p, lo, hi))
+        << dmg.node(e.a).p.transpose() << " -> " << dmg.node(e.b).p.transpose();
+  }
+  // Nodes on both sides of the slot, and the slide across it above the slot's end.
+  EXPECT_FALSE(nodes_at(dmg, Vector2(-0.005, -0.085)).empty());
+  EXPECT_FALSE(nodes_at(dmg, Vector2(0.005, -0.085)).empty());
+  EXPECT_NE(edge_between_points(dmg, Vector2(-0.005, -0.065), Vector2(0.005, -0.065)), nullptr);
+}
+
 TEST(Dmg, RejectsBadOptionsNamingTheField) {
   DmgOptions options;
   options.resolution = -1.0;
@@ -279,8 +355,8 @@ TEST(GraspableBand, RectanglePiecesAreConvexTrapezoidsCoveringTheBand) {
     EXPECT_TRUE(p.is_convex());
     area += p.area();
   }
-  // Band area: outer rectangle minus the inner one inset by finger_length.
-  const double L = kGripper.finger_length;
+  // Band area: outer rectangle minus the inner one inset by the deepest grasp.
+  const double L = kGripper.finger_length - kGripper.tip_beyond_tcp;
   EXPECT_NEAR(area, 0.3 * 0.2 - (0.3 - 2 * L) * (0.2 - 2 * L), 1e-12);
   // Every DMG node lies in some piece.
   for (const DmgNode& n : paper_dmg().nodes()) {
