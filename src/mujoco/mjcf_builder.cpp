@@ -208,8 +208,7 @@ std::string build(const backend::SimCellConfig& config, const MujocoOptions& opt
             << options.mount_in_plane_damping << "\"/>\n";
       }
     }
-    xml
-        << "        <inertial pos=\"";
+    xml << "        <inertial pos=\"";
     xml.vec(base_com);
     xml << "\" mass=\"" << base_mass << "\" diaginertia=\"2e-4 2e-4 2e-4\"/>\n"
         << "        <site name=\"wrist_sensor_" << i + 1 << "\" size=\"0.005\"/>\n"
