@@ -92,6 +92,8 @@ bool grippers_touch(const model::GripperModel& g, const std::array<scenario::Gra
   return false;
 }
 
+}  // namespace
+
 double initial_load_fraction(const scenario::Scenario& s, const model::ArmLoadLimits& limits) {
   const model::TrayLoad load = s.resolved_load();
   const auto& g = *s.grasps.initial;
@@ -100,8 +102,6 @@ double initial_load_fraction(const scenario::Scenario& s, const model::ArmLoadLi
   return std::max({b.arm_force[0] / limits.max_force, b.arm_force[1] / limits.max_force,
                    b.arm_torque[0] / limits.max_torque, b.arm_torque[1] / limits.max_torque});
 }
-
-}  // namespace
 
 scenario::Scenario sweep_scenario(std::uint32_t seed) {
   std::mt19937 rng(seed);

@@ -27,36 +27,11 @@ namespace {
 using namespace wrench_balancing;
 using Clock = std::chrono::steady_clock;
 
-// The demo scenario of src/cli/cmd_simulate.cpp.
-constexpr const char* kDemo = R"(
-tray: {size: [0.30, 0.20], thickness: 0.002, mass: 0.186}
-objects:
-  - {name: mug, mass: 0.150, height: 0.09, box: {centre: [0.06, 0.055], size: [0.08, 0.08]}}
-  - {name: box, mass: 0.060, height: 0.04, box: {centre: [-0.03, -0.06], size: [0.06, 0.04]}}
-balancing:
-  alpha: 10
-  beta: 100
-  gamma: 1000
-  d_min: 0.15
-  regions: {preset: sides, exclude_edges: [0]}
-grasps:
-  initial:
-    - {p: [-0.13, 0.0], theta_deg: 0}
-    - {p: [0.13, 0.0], theta_deg: 180}
-estimation: {observation_noise: 0.0001, process_noise: 0.00000001}
-simulation:
-  seed: 1
-  duration_s: 26
-  force_noise: 0.02
-  torque_noise: 0.002
-  events:
-    - {t: 12.0, add: {name: apple, mass: 0.060, height: 0.07, box: {centre: [0.04, -0.05], size: [0.07, 0.07]}}}
-)";
-
 double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
 void MujocoDemoEpisode(benchmark::State& state) {
-  const scenario::Scenario s = scenario::load_scenario_string(kDemo, "<demo>");
+  const scenario::Scenario s =
+      scenario::load_scenario_string(scenario::demo_scenario_text(), "<demo>");
   const sim::RunConfiguration r = sim::configure(s);
   pipeline::StandardPlanner planner(r.planner);  // the DMG is built once, outside the timing
   double simulated = 0.0, wall = 0.0, cpu = 0.0, tick = 0.0, advance = 0.0, build = 0.0;

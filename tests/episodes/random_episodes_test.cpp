@@ -11,6 +11,7 @@
 #include <wrench_balancing/pipeline/standard_planner.hpp>
 #include <wrench_balancing/scenario/scenario.hpp>
 #include <wrench_balancing/sim/episode.hpp>
+#include <wrench_balancing/sim/sweep.hpp>
 
 namespace wrench_balancing::sim {
 namespace {
@@ -31,17 +32,6 @@ model::PlacedObject random_box(std::mt19937& rng, const std::string& name) {
   const Vector2 centre(x(rng), y(rng));
   const double m = mass(rng);
   return model::PlacedObject::box(name, centre, length, width, 0.05, m, yaw(rng));
-}
-
-/// The largest load either arm would carry with these objects at the initial grasps, as a
-/// fraction of its limit (wrench model, eq. 1-9).
-double initial_load_fraction(const scenario::Scenario& s, const model::ArmLoadLimits& limits) {
-  const model::TrayLoad load = s.resolved_load();
-  const auto& g = *s.grasps.initial;
-  const pipeline::PredictedBalance b =
-      pipeline::predict_balance(g[0].p, g[1].p, load.p_com, load.f_com);
-  return std::max({b.arm_force[0] / limits.max_force, b.arm_force[1] / limits.max_force,
-                   b.arm_torque[0] / limits.max_torque, b.arm_torque[1] / limits.max_torque});
 }
 
 /// Episode `seed`: one to three boxes at random, grasps at random heights on the short sides,

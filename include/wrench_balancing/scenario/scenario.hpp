@@ -191,4 +191,9 @@ Scenario load_scenario_file(const std::string& path);
 /// Reads a scenario from YAML text; `source` names it in messages.
 Scenario load_scenario_string(const std::string& text, const std::string& source = "<string>");
 
+/// The built-in demo (what `wrench_balancing simulate` runs without --scenario, and what
+/// `--print-scenario` prints): the paper's 300 x 200 mm, 186 g tray held at the middle of its
+/// short edges, a mug and a box on it; 12 s in, an apple is added and the system re-balances.
+const char* demo_scenario_text() noexcept;
+
 }  // namespace wrench_balancing::scenario

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include <wrench_balancing/model/payload.hpp>
 #include <wrench_balancing/scenario/scenario.hpp>
 #include <wrench_balancing/sim/episode.hpp>
 
@@ -50,6 +51,11 @@ struct SweepSummary {
 /// initial grasps is within 85 % of both arms' limits, no object touches a gripper at its
 /// initial grasp and both arms reach their grasps at the drawn tray pose).
 scenario::Scenario sweep_scenario(std::uint32_t seed);
+
+/// The largest load either arm would carry at the scenario's initial grasps with its objects,
+/// as a fraction of its limit (wrench model, eq. 1-9): the random scenarios redraw above a
+/// threshold, since a tray overloaded before anything moves is not the Balancer's to save.
+double initial_load_fraction(const scenario::Scenario& s, const model::ArmLoadLimits& limits);
 
 /// Runs episode `seed` on the mock with a StandardPlanner that knows its objects.
 SweepEpisode run_sweep_episode(std::uint32_t seed);
