@@ -180,7 +180,7 @@ if(WRENCH_BALANCING_BUILD_URDF)
   add_library(wrench_balancing_urdf ${WB_URDF_SOURCES})
   add_library(wrench_balancing::urdf ALIAS wrench_balancing_urdf)
   wrench_balancing_library_properties(wrench_balancing_urdf urdf)
-  # The motion layer's chains (KinematicChain<7> is compiled into the library).
+  # The motion layer's chains and cell kinematics are compiled into the library.
   target_link_libraries(wrench_balancing_urdf
     PUBLIC wrench_balancing::wrench_balancing
     PRIVATE urdfdom::urdfdom_model console_bridge::console_bridge)

@@ -21,10 +21,12 @@ int main() {
   wb::pipeline::StandardPlannerConfig planner_config;
   planner_config.tray = cell.tray;
   planner_config.gripper = cell.gripper;
+  planner_config.kinematics = cell.kinematics;  // the YuMi's, as the mock's
   wb::pipeline::StandardPlanner planner(planner_config);
 
   // 3. The Balancer on the robot's interfaces; tools from your calibration.
   wb::pipeline::BalancerOptions options;
+  options.kinematics = cell.kinematics;
   options.tools = cell.tools;
   options.tray_thickness = cell.tray.thickness;
   wb::pipeline::Balancer balancer(robot.cell(), planner, options);

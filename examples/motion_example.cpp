@@ -10,6 +10,7 @@
 
 #include <wrench_balancing/model/tray.hpp>
 #include <wrench_balancing/motion/execution_plan.hpp>
+#include <wrench_balancing/motion/yumi_model.hpp>
 #include <wrench_balancing/planning/dmg.hpp>
 #include <wrench_balancing/planning/in_hand_planner.hpp>
 
@@ -42,7 +43,9 @@ int main() {
   }
 
   // 3. The robot and where the tray is (in front of the YuMi, level).
-  const motion::YumiModel yumi;  // SmartGrippers with wrist F/T sensors; arm 1 = right arm
+  // SmartGrippers with wrist F/T sensors; arm 1 = right arm. Any other dual-arm robot: its
+  // CellKinematics from a URDF (urdf::load_cell_kinematics).
+  const motion::CellKinematics yumi = motion::yumi_kinematics();
   const wb::RigidTransform X_BT = motion::default_tray_pose();
 
   // 4. Per arm: the joints that hold the start grasp, then the slide as a timed trajectory.
@@ -51,7 +54,7 @@ int main() {
     const auto i = static_cast<std::size_t>(arm);
     const planning::ContactPath& path = paths.contact_paths[i];
     const motion::GraspIkResult hold = motion::solve_grasp_ik(
-        yumi, arm, path.front(), X_BT, tray.thickness, motion::JointVector::Zero());
+        yumi, arm, path.front(), X_BT, tray.thickness, yumi.arm(arm).preferred_posture());
     if (hold.status != wb::Status::kOk) {
       std::printf("arm %zu cannot reach its start grasp\n", i + 1);
       return 1;

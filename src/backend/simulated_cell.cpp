@@ -28,6 +28,7 @@ void SimCellConfig::validate() const {
   constexpr const char* kWhere = "SimCellConfig";
   tray.validate();
   gripper.validate();
+  kinematics.validate();
   for (std::size_t i = 0; i < 2; ++i) {
     const std::string arm = "[" + std::to_string(i) + "]";
     grasp_stiffness[i].validate(("SimCellConfig.grasp_stiffness" + arm).c_str());

@@ -124,11 +124,11 @@ PlanStart plan_start(const scenario::Scenario& sc, const sim::RunConfiguration& 
     throw UsageError(sc.source + ": grasps.initial is required by `plan` (the current grasps)");
   }
   PlanStart start;
-  const motion::YumiModel yumi(config.cell.yumi);
   for (std::size_t i = 0; i < 2; ++i) {
     start.grasps[i] = {(*sc.grasps.initial)[i].p, (*sc.grasps.initial)[i].theta};
-    const motion::GraspIkResult ik = backend::joints_at_grasp(
-        yumi, static_cast<planning::Arm>(i), start.grasps[i], config.cell.X_BT, sc.tray.thickness);
+    const motion::GraspIkResult ik =
+        backend::joints_at_grasp(config.cell.kinematics, static_cast<planning::Arm>(i),
+                                 start.grasps[i], config.cell.X_BT, sc.tray.thickness);
     start.reachable[i] = ik.status == Status::kOk;
     start.q[i] = ik.q;
   }
@@ -184,9 +184,11 @@ void write_trajectory_csv(const std::string& file_name, const pipeline::BalanceP
   std::ofstream file(file_name);
   if (!file) throw UsageError("--trajectory-csv: cannot write '" + file_name + "'");
   file << "t_s,moving_arm,grip_force_1_n,grip_force_2_n";
+  // One column per joint of each arm (6 for a UR5e, 7 for a YuMi arm).
+  const std::array<Eigen::Index, 2> joints{start.q[0].size(), start.q[1].size()};
   for (const char* what : {"q", "qd"}) {
     for (int arm = 1; arm <= 2; ++arm) {
-      for (int j = 1; j <= static_cast<int>(motion::JointVector::RowsAtCompileTime); ++j) {
+      for (int j = 1; j <= static_cast<int>(joints[static_cast<std::size_t>(arm - 1)]); ++j) {
         file << ",arm" << arm << "_" << what << j << (what[1] == 'd' ? "_rad_s" : "_rad");
       }
     }
@@ -204,6 +206,7 @@ void write_trajectory_csv(const std::string& file_name, const pipeline::BalanceP
     double sliding_speed = 0.0;
     for (std::size_t i = 0; i < 2; ++i) {
       state[i].q = start.q[i];
+      state[i].qd = motion::JointVector::Zero(joints[i]);
       for (const motion::ExecutionStep& s : plan.steps) {
         if (static_cast<std::size_t>(s.arm) != i || t < s.start_time) continue;
         if (s.kind == motion::StepKind::kSetGripForce) {
@@ -211,7 +214,7 @@ void write_trajectory_csv(const std::string& file_name, const pipeline::BalanceP
         } else {
           state[i] = s.motion->trajectory.sample(t - s.start_time);
           if (t > s.start_time + s.duration) {
-            state[i].qd.setZero();
+            state[i].qd.setZero(joints[i]);
             state[i].sliding_speed = 0.0;
           } else {
             moving = static_cast<int>(i) + 1;
@@ -224,8 +227,7 @@ void write_trajectory_csv(const std::string& file_name, const pipeline::BalanceP
     for (int d = 0; d < 2; ++d) {
       for (std::size_t i = 0; i < 2; ++i) {
         const motion::JointVector& v = d == 0 ? state[i].q : state[i].qd;
-        for (int j = 0; j < static_cast<int>(motion::JointVector::RowsAtCompileTime); ++j)
-          file << "," << v[j];
+        for (Eigen::Index j = 0; j < joints[i]; ++j) file << "," << v[j];
       }
     }
     file << "," << sliding_speed << "\n";

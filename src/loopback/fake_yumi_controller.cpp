@@ -101,6 +101,7 @@ std::size_t arm_index(int arm, const char* what) {
 // Chain order [rad] -> ABB axes 1..7 [deg] (motion::kYumiAbbAxis: chain index -> axis number).
 std::array<double, kAbbAxes> to_abb_degrees(const robot::JointVector& q) {
   std::array<double, kAbbAxes> axes{};
+  if (q.size() != static_cast<Eigen::Index>(kAbbAxes)) return axes;  // not a YuMi arm: zeros
   for (std::size_t k = 0; k < kAbbAxes; ++k) {
     axes[static_cast<std::size_t>(motion::kYumiAbbAxis[k] - 1)] =
         rad_to_deg(q[static_cast<int>(k)]);
@@ -113,6 +114,7 @@ std::array<double, kAbbAxes> to_abb_degrees(const robot::JointVector& q) {
 bool from_abb_degrees(const abb::egm::EgmJoints& joints, const abb::egm::EgmJoints& external,
                       robot::JointVector& q) {
   if (joints.joints_size() != 6 || external.joints_size() != 1) return false;
+  q.resize(static_cast<Eigen::Index>(kAbbAxes));
   for (std::size_t k = 0; k < kAbbAxes; ++k) {
     const int axis = motion::kYumiAbbAxis[k];
     const double deg = axis <= 6 ? joints.joints(axis - 1) : external.joints(0);
@@ -281,7 +283,7 @@ struct FakeYumiController::Impl {
         }
         const auto& speed = sensor_message.speedref();
         if (!from_abb_degrees(speed.joints(), speed.externaljoints(), cmd.velocity)) {
-          cmd.velocity.setZero();
+          cmd.velocity.setZero(static_cast<Eigen::Index>(kAbbAxes));
         }
         if (mock_cell.arms[i]->write(cmd) != ReturnType::kOk) {
           ++st.references_refused;
@@ -453,9 +455,26 @@ struct FakeYumiController::Impl {
   double max_lateness = 0.0;  // [s]
 };
 
+namespace {
+
+// EGM carries seven joints per arm: the fake controller (like the real one) runs YuMi arms only.
+const backend::SimCellConfig& require_yumi_arms(const backend::SimCellConfig& cell) {
+  for (std::size_t i = 0; i < 2; ++i) {
+    const int n = cell.kinematics.arms[i].size();
+    if (n != motion::kYumiJoints) {
+      throw_invalid_argument("FakeYumiController",
+                             "kinematics.arms[" + std::to_string(i) + "] joints", n,
+                             "the yumi-loopback backend runs YuMi arms (7 joints) only");
+    }
+  }
+  return cell;
+}
+
+}  // namespace
+
 FakeYumiController::FakeYumiController(const backend::SimCellConfig& cell,
                                        FakeYumiControllerOptions options)
-    : impl_(std::make_unique<Impl>(cell, std::move(options))) {
+    : impl_(std::make_unique<Impl>(require_yumi_arms(cell), std::move(options))) {
   impl_->last_reference = impl_->mock.joint_positions();
 }
 

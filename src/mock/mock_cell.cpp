@@ -15,6 +15,7 @@
 namespace wrench_balancing::mock {
 namespace {
 
+using backend::arm_name;
 using backend::CellTruth;
 using backend::Fault;
 using backend::FaultKind;
@@ -30,10 +31,11 @@ constexpr std::size_t idx(int i) { return static_cast<std::size_t>(i); }
 
 struct MockCell::Impl {
   struct ArmSim {
-    robot::JointVector q = robot::JointVector::Zero();
-    robot::JointVector qd = robot::JointVector::Zero();
-    robot::JointVector q_ref = robot::JointVector::Zero();
-    robot::JointVector qd_ref = robot::JointVector::Zero();
+    // Sized to the arm's joints at construction.
+    robot::JointVector q;
+    robot::JointVector qd;
+    robot::JointVector q_ref;
+    robot::JointVector qd_ref;
   };
   struct GripperSim {
     robot::GripperMode mode = robot::GripperMode::kHolding;
@@ -55,21 +57,24 @@ struct MockCell::Impl {
     }
     ReturnType write(const robot::JointCommand& c) noexcept override {
       if (!active()) return ReturnType::kError;
-      const auto& chain = sim_.yumi.chain(static_cast<planning::Arm>(i_));
+      const auto& chain = sim_.config.kinematics.chain(static_cast<planning::Arm>(i_));
       ArmSim& a = sim_.arms[idx(i_)];
-      if (!c.position.allFinite() || !c.velocity.allFinite() || !chain.within_limits(c.position) ||
+      // within_limits() also refuses a reference without one value per joint.
+      const bool feed_forward = c.velocity.size() != 0;
+      if ((feed_forward && c.velocity.size() != chain.size()) || !chain.within_limits(c.position) ||
+          !c.position.allFinite() || !c.velocity.allFinite() ||
           (c.position - a.q).cwiseAbs().maxCoeff() > sim_.config.max_reference_jump) {
         ++sim_.rejected_references;
         return ReturnType::kError;
       }
       a.q_ref = c.position;
-      a.qd_ref = c.velocity;
+      a.qd_ref = feed_forward ? c.velocity : robot::JointVector::Zero(chain.size());
       return ReturnType::kOk;
     }
     ReturnType hold() noexcept override {
       ArmSim& a = sim_.arms[idx(i_)];
       a.q_ref = a.q;
-      a.qd_ref.setZero();
+      a.qd_ref.setZero(a.q.size());
       return ReturnType::kOk;
     }
 
@@ -111,16 +116,16 @@ struct MockCell::Impl {
 
   explicit Impl(const SimCellConfig& c)
       : config(c),
-        yumi(c.yumi),
         rng(c.seed),
-        arm_components{Arm(*this, 0, "right arm"), Arm(*this, 1, "left arm")},
-        gripper_components{Gripper(*this, 0, "right gripper"), Gripper(*this, 1, "left gripper")},
-        sensor_components{backend::SimWrenchSensor(sensors[0], "right F/T sensor"),
-                          backend::SimWrenchSensor(sensors[1], "left F/T sensor")},
+        arm_components{Arm(*this, 0, arm_name(c, 0) + " arm"),
+                       Arm(*this, 1, arm_name(c, 1) + " arm")},
+        gripper_components{Gripper(*this, 0, arm_name(c, 0) + " gripper"),
+                           Gripper(*this, 1, arm_name(c, 1) + " gripper")},
+        sensor_components{backend::SimWrenchSensor(sensors[0], arm_name(c, 0) + " F/T sensor"),
+                          backend::SimWrenchSensor(sensors[1], arm_name(c, 1) + " F/T sensor")},
         tray_pose_component(vision) {}
 
   SimCellConfig config;
-  motion::YumiModel yumi;
   std::mt19937 rng;
   Time t = 0.0;
   std::array<ArmSim, 2> arms{};
@@ -143,9 +148,7 @@ struct MockCell::Impl {
   std::array<backend::SimWrenchSensor, 2> sensor_components;
   backend::SimTrayCamera tray_pose_component;
   std::unique_ptr<backend::SimClock> clock;
-  RigidTransform X_TB = RigidTransform::Identity();    // inverse of the true tray pose
-  RigidTransform X_L7_S = RigidTransform::Identity();  // link 7 -> sensor frame
-  RigidTransform X_L7_G = RigidTransform::Identity();  // link 7 -> TCP
+  RigidTransform X_TB = RigidTransform::Identity();  // inverse of the true tray pose
   std::array<RigidTransform, 2> X_BS{RigidTransform::Identity(), RigidTransform::Identity()};
   std::array<RigidTransform, 2> X_TG{RigidTransform::Identity(), RigidTransform::Identity()};
 
@@ -153,13 +156,14 @@ struct MockCell::Impl {
     return Vector3(w.p_T.x(), w.p_T.y(), 0);
   }
 
-  // Forward kinematics once per arm and step: link 7, then the sensor and TCP frames from it.
+  // Forward kinematics once per arm and step: the last joint's frame, then the sensor and TCP
+  // frames below it.
   void update_kinematics() {
     for (int i = 0; i < 2; ++i) {
-      const RigidTransform X_BL7 =
-          yumi.link7_pose(motion::yumi_side(static_cast<planning::Arm>(i)), arms[idx(i)].q);
-      X_BS[idx(i)] = X_BL7 * X_L7_S;
-      X_TG[idx(i)] = X_TB * X_BL7 * X_L7_G;
+      const motion::ArmKinematics& k = config.kinematics.arms[idx(i)];
+      const RigidTransform X_BLast = k.chain.last_joint_pose(arms[idx(i)].q);
+      X_BS[idx(i)] = X_BLast * k.X_LastSensor;
+      X_TG[idx(i)] = X_TB * X_BLast * k.chain.tip_transform();
     }
   }
 
@@ -377,17 +381,16 @@ MockCell::MockCell(const SimCellConfig& config)
           "must lie on the tray");
     }
     const motion::GraspIkResult ik =
-        backend::joints_at_grasp(s.yumi, arm, grasp, config.X_BT, config.tray.thickness);
+        backend::joints_at_grasp(config.kinematics, arm, grasp, config.X_BT, config.tray.thickness);
     if (ik.status != Status::kOk) {
       throw_invalid_argument("SimCellConfig", "initial_grasps[" + std::to_string(i) + "]",
                              "unreachable", "no IK solution for this grasp at this tray pose");
     }
     s.arms[idx(i)].q = s.arms[idx(i)].q_ref = ik.q;
+    s.arms[idx(i)].qd = s.arms[idx(i)].qd_ref = robot::JointVector::Zero(ik.q.size());
     s.truth.contacts[idx(i)] = grasp;
   }
   s.X_TB = config.X_BT.inverse();
-  s.X_L7_S = motion::YumiModel::link7_to_sensor(s.yumi.options());
-  s.X_L7_G = motion::YumiModel::link7_to_tcp(s.yumi.options());
   s.update_kinematics();
   s.apply_events();
   s.update_loads();
@@ -418,7 +421,9 @@ void MockCell::advance_to(robot::Time t) {
 robot::Time MockCell::now() const noexcept { return impl_->t; }
 const CellTruth& MockCell::truth() const noexcept { return impl_->truth; }
 const SimCellConfig& MockCell::config() const noexcept { return impl_->config; }
-const motion::YumiModel& MockCell::yumi() const noexcept { return impl_->yumi; }
+const motion::CellKinematics& MockCell::kinematics() const noexcept {
+  return impl_->config.kinematics;
+}
 
 std::array<robot::JointVector, 2> MockCell::joint_positions() const {
   return {impl_->arms[0].q, impl_->arms[1].q};

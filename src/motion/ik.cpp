@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <optional>
 
@@ -42,7 +43,9 @@ IkSolver::IkSolver(const ArmChain& chain, const IkOptions& options)
 IkResult IkSolver::solve(const RigidTransform& X_B_target, const JointVector& q_seed,
                          const JointVector& q_preferred) const noexcept {
   IkResult result;
-  if (!X_B_target.matrix().allFinite() || !q_seed.allFinite() || !q_preferred.allFinite()) {
+  const int n = chain_->size();
+  if (q_seed.size() != n || q_preferred.size() != n || !X_B_target.matrix().allFinite() ||
+      !q_seed.allFinite() || !q_preferred.allFinite()) {
     result.status = Status::kInvalidInput;
     return result;
   }
@@ -78,8 +81,8 @@ IkResult IkSolver::solve(const RigidTransform& X_B_target, const JointVector& q_
 
 JointVector IkSolver::random_configuration(std::mt19937& rng) const noexcept {
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  JointVector q;
-  for (int i = 0; i < kYumiJoints; ++i) {
+  JointVector q(chain_->size());
+  for (int i = 0; i < chain_->size(); ++i) {
     q[i] = chain_->lower_limits()[i] +
            u(rng) * (chain_->upper_limits()[i] - chain_->lower_limits()[i]);
   }
@@ -95,7 +98,8 @@ bool IkSolver::local_solve(const RigidTransform& X_target, const JointVector& q0
   ArmChain::Frames X_B;
   ArmChain::Jacobian J;
   chain_->forward_kinematics(q, X_B);
-  Vector6 e = pose_error(X_target, X_B[kYumiJoints]);
+  const auto tip = static_cast<std::size_t>(chain_->size());
+  Vector6 e = pose_error(X_target, X_B[tip]);
   double err2 = e.squaredNorm();
   double lambda = options_.initial_damping;
   bool have_jacobian = false;
@@ -105,7 +109,7 @@ bool IkSolver::local_solve(const RigidTransform& X_target, const JointVector& q0
     if (e_p <= tol && e_r <= tol) return true;
     ++iterations;
     if (!have_jacobian) {
-      ArmChain::jacobian(X_B, J);
+      chain_->jacobian(X_B, J);
       have_jacobian = true;
     }
     // Null-space preference z: toward q_pref, away from the limits (gradient of sum u^4).
@@ -114,7 +118,7 @@ bool IkSolver::local_solve(const RigidTransform& X_target, const JointVector& q0
         options_.posture_gain * (q_pref - q) -
         options_.limit_gain * (u.array().cube() * half_range_inv_.array().inverse()).matrix();
     // Near convergence the preference is switched off so that Newton converges quadratically.
-    const JointVector zz = err2 < 1e-6 ? JointVector::Zero() : z;
+    const JointVector zz = err2 < 1e-6 ? JointVector::Zero(z.size()) : z;
     Matrix6 A = J * J.transpose();
     A.diagonal().array() += lambda;
     const Vector6 y = A.ldlt().solve(e - J * zz);
@@ -124,7 +128,7 @@ bool IkSolver::local_solve(const RigidTransform& X_target, const JointVector& q0
     const JointVector q_new = chain_->clamp(q + dq);
     ArmChain::Frames X_new;
     chain_->forward_kinematics(q_new, X_new);
-    const Vector6 e_new = pose_error(X_target, X_new[kYumiJoints]);
+    const Vector6 e_new = pose_error(X_target, X_new[tip]);
     const double err2_new = e_new.squaredNorm();
     if (err2_new < err2) {
       q = q_new;

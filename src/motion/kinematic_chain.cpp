@@ -1,8 +1,80 @@
 #include <wrench_balancing/motion/kinematic_chain.hpp>
 
+#include <cmath>
+#include <string>
+#include <utility>
+
 namespace wrench_balancing::motion {
 
-template class KinematicChain<7>;
+KinematicChain::KinematicChain(std::vector<RevoluteJoint> joints, const RigidTransform& X_LastTip)
+    : joints_(std::move(joints)), X_LastTip_(X_LastTip) {
+  const int n = size();
+  if (n < 1 || n > kMaxArmJoints) {
+    throw_invalid_argument(
+        "KinematicChain", "joints.size()", n,
+        "a chain has 1 to " + std::to_string(kMaxArmJoints) + " joints (kMaxArmJoints)");
+  }
+  lower_.resize(n);
+  upper_.resize(n);
+  max_velocity_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const RevoluteJoint& j = joints_[static_cast<std::size_t>(i)];
+    const std::string field = "joints[" + std::to_string(i) + "] (" + j.name + ")";
+    if (!j.origin.matrix().allFinite()) {
+      throw_invalid_argument("KinematicChain", field + ".origin", "non-finite", "must be finite");
+    }
+    if (!(j.lower < j.upper) || !std::isfinite(j.lower) || !std::isfinite(j.upper)) {
+      throw_invalid_argument("KinematicChain", field + ".lower", j.lower,
+                             "limits must be finite with lower < upper");
+    }
+    if (!(j.max_velocity > 0.0) || !std::isfinite(j.max_velocity)) {
+      throw_invalid_argument("KinematicChain", field + ".max_velocity", j.max_velocity,
+                             "must be positive and finite");
+    }
+    R_origin_[static_cast<std::size_t>(i)] = j.origin.linear();
+    p_origin_[static_cast<std::size_t>(i)] = j.origin.translation();
+    lower_[i] = j.lower;
+    upper_[i] = j.upper;
+    max_velocity_[i] = j.max_velocity;
+  }
+  if (!X_LastTip.matrix().allFinite()) {
+    throw_invalid_argument("KinematicChain", "X_LastTip", "non-finite", "must be finite");
+  }
+}
+
+void KinematicChain::forward_kinematics(const JointVector& q, Frames& X_B) const noexcept {
+  WB_ASSERT(q.size() == size(), "forward_kinematics: q must have one value per joint");
+  const int n = size();
+  Matrix3 R = Matrix3::Identity();
+  Vector3 p = Vector3::Zero();
+  for (int i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    p += R * p_origin_[k];
+    // R_{B J_i} = R_{B J_{i-1}} * R_origin * Rz(q_i); Rz only mixes the first two columns.
+    const Matrix3 Ro = R * R_origin_[k];
+    const double c = std::cos(q[i]);
+    const double s = std::sin(q[i]);
+    R.col(0) = c * Ro.col(0) + s * Ro.col(1);
+    R.col(1) = c * Ro.col(1) - s * Ro.col(0);
+    R.col(2) = Ro.col(2);
+    X_B[k].linear() = R;
+    X_B[k].translation() = p;
+    X_B[k].makeAffine();
+  }
+  X_B[static_cast<std::size_t>(n)] = X_B[static_cast<std::size_t>(n - 1)] * X_LastTip_;
+}
+
+void KinematicChain::jacobian(const Frames& X_B, Jacobian& J) const noexcept {
+  const int n = size();
+  J.resize(6, n);
+  const Vector3 p_tip = X_B[static_cast<std::size_t>(n)].translation();
+  for (int i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const Vector3 z = X_B[k].linear().col(2);
+    J.block<3, 1>(0, i) = z.cross(p_tip - X_B[k].translation());
+    J.block<3, 1>(3, i) = z;
+  }
+}
 
 Vector3 rotation_error(const Matrix3& R_target, const Matrix3& R_current) noexcept {
   const Eigen::AngleAxisd aa(R_target * R_current.transpose());

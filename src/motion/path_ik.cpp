@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <string>
 
 #include <wrench_balancing/core/assert.hpp>
 
@@ -29,6 +30,11 @@ PathIkResult solve_path_ik(const IkSolver& solver, const std::vector<RigidTransf
   options.validate();
   PathIkResult result;
   if (poses.empty()) throw_invalid_argument("solve_path_ik", "poses", "empty", "is required");
+  if (q_start.size() != solver.chain().size()) {
+    throw_invalid_argument(
+        "solve_path_ik", "q_start.size()", q_start.size(),
+        "needs one value per joint of the chain (" + std::to_string(solver.chain().size()) + ")");
+  }
   if (!q_start.allFinite()) {
     throw_invalid_argument("solve_path_ik", "q_start", "non-finite", "must be finite");
   }
@@ -65,7 +71,7 @@ PathIkResult solve_path_ik(const IkSolver& solver, const std::vector<RigidTransf
                                                  : std::numeric_limits<double>::infinity();
       for (int t = 0; t < options.jump_retries && best_jump > options.max_joint_jump; ++t) {
         JointVector seed = q_prev;
-        for (int i = 0; i < kYumiJoints; ++i) seed[i] += u(rng);
+        for (int i = 0; i < seed.size(); ++i) seed[i] += u(rng);
         const IkResult rr = local.solve(poses[k], solver.chain().clamp(seed), q_prev);
         ++result.stats.solves;
         ++result.stats.jump_retries;

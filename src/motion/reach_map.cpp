@@ -37,10 +37,11 @@ IkResult local_solve(const IkSolver& solver, const RigidTransform& X_B, const Jo
 
 }  // namespace
 
-ArmReach compute_arm_reach(const YumiModel& model, planning::Arm arm, const planning::Dmg& dmg,
-                           const RigidTransform& X_BT, double tray_thickness,
-                           const planning::Grasp& start, std::uint32_t start_node,
-                           const JointVector& q_now, const ReachOptions& options) {
+ArmReach compute_arm_reach(const CellKinematics& kinematics, planning::Arm arm,
+                           const planning::Dmg& dmg, const RigidTransform& X_BT,
+                           double tray_thickness, const planning::Grasp& start,
+                           std::uint32_t start_node, const JointVector& q_now,
+                           const ReachOptions& options) {
   options.validate();
   ArmReach out;
   const std::size_t n_nodes = dmg.num_nodes();
@@ -48,13 +49,14 @@ ArmReach compute_arm_reach(const YumiModel& model, planning::Arm arm, const plan
   out.X_BT = X_BT;
   out.start_node = start_node;
   for (std::uint32_t n = 0; n < n_nodes; ++n) out.forbidden.forbid(n);
-  if (!X_BT.matrix().allFinite() || !q_now.allFinite() || !start.p.allFinite() ||
-      !std::isfinite(start.theta) || !(tray_thickness > 0.0) || start_node >= n_nodes) {
+  const ArmChain& chain = kinematics.chain(arm);
+  if (!X_BT.matrix().allFinite() || q_now.size() != chain.size() || !q_now.allFinite() ||
+      !start.p.allFinite() || !std::isfinite(start.theta) || !(tray_thickness > 0.0) ||
+      start_node >= n_nodes) {
     out.status = Status::kInvalidInput;
     return out;
   }
-  out.q.assign(n_nodes, JointVector::Zero());
-  const ArmChain& chain = model.chain(arm);
+  out.q.assign(n_nodes, JointVector::Zero(chain.size()));
   IkOptions ik = options.ik;
   ik.max_attempts = 1;
   const IkSolver solver(chain, ik);
@@ -131,7 +133,7 @@ ArmReach compute_arm_reach(const YumiModel& model, planning::Arm arm, const plan
   return out;
 }
 
-bool turn_reachable(const YumiModel& model, planning::Arm arm, const planning::Dmg& dmg,
+bool turn_reachable(const CellKinematics& kinematics, planning::Arm arm, const planning::Dmg& dmg,
                     const ArmReach& reach, double tray_thickness, std::uint32_t node, double theta,
                     const ReachOptions& options) {
   if (!reach.ok() || node >= reach.forbidden.size() || reach.forbidden.forbidden(node) ||
@@ -140,7 +142,7 @@ bool turn_reachable(const YumiModel& model, planning::Arm arm, const planning::D
   }
   IkOptions ik = options.ik;
   ik.max_attempts = 1;
-  const IkSolver solver(model.chain(arm), ik);
+  const IkSolver solver(kinematics.chain(arm), ik);
   const double from = reach.theta[node];
   const double turn = wrap_angle(theta - from);
   const int steps = std::max(
@@ -159,9 +161,9 @@ bool turn_reachable(const YumiModel& model, planning::Arm arm, const planning::D
   return true;
 }
 
-ReachCache::ReachCache(const YumiModel& model, const planning::Dmg& dmg, double tray_thickness,
-                       const ReachOptions& options)
-    : model_(&model), dmg_(&dmg), thickness_(tray_thickness), options_(options) {
+ReachCache::ReachCache(const CellKinematics& kinematics, const planning::Dmg& dmg,
+                       double tray_thickness, const ReachOptions& options)
+    : kinematics_(&kinematics), dmg_(&dmg), thickness_(tray_thickness), options_(options) {
   options_.validate();
   if (!(tray_thickness > 0.0) || !std::isfinite(tray_thickness)) {
     throw_invalid_argument("ReachCache", "tray_thickness", tray_thickness,
@@ -187,8 +189,8 @@ const ArmReach& ReachCache::reach(planning::Arm arm, const RigidTransform& X_BT,
                                   const JointVector& q_now) {
   const auto i = static_cast<std::size_t>(arm);
   if (!have_[i] || !still_valid(cached_[i], X_BT, start_node, q_now)) {
-    cached_[i] = compute_arm_reach(*model_, arm, *dmg_, X_BT, thickness_, start, start_node, q_now,
-                                   options_);
+    cached_[i] = compute_arm_reach(*kinematics_, arm, *dmg_, X_BT, thickness_, start, start_node,
+                                   q_now, options_);
     have_[i] = true;
     ++floods_[i];
   }

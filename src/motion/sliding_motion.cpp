@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <string>
 #include <utility>
 
 #include <wrench_balancing/core/assert.hpp>
@@ -18,11 +19,11 @@ RigidTransform default_tray_pose() {
   return X_BT;
 }
 
-GraspIkResult solve_grasp_ik(const YumiModel& model, planning::Arm arm,
+GraspIkResult solve_grasp_ik(const CellKinematics& kinematics, planning::Arm arm,
                              const planning::ContactWaypoint& w, const RigidTransform& X_BT,
                              double tray_thickness, const JointVector& q_seed,
                              const IkOptions& options) {
-  const IkSolver solver(model.chain(arm), options);
+  const IkSolver solver(kinematics.chain(arm), options);
   GraspIkResult best;
   double best_d = std::numeric_limits<double>::infinity();
   for (GraspFlip f : {GraspFlip::kUp, GraspFlip::kDown}) {
@@ -37,7 +38,7 @@ GraspIkResult solve_grasp_ik(const YumiModel& model, planning::Arm arm,
   return best;
 }
 
-ArmMotionResult plan_sliding_motion(const YumiModel& model, planning::Arm arm,
+ArmMotionResult plan_sliding_motion(const CellKinematics& kinematics, planning::Arm arm,
                                     const planning::ContactPath& path, const RigidTransform& X_BT,
                                     double tray_thickness, const JointVector& q_start,
                                     const MotionOptions& options) {
@@ -47,9 +48,14 @@ ArmMotionResult plan_sliding_motion(const YumiModel& model, planning::Arm arm,
   if (!(tray_thickness > 0.0) || !std::isfinite(tray_thickness)) {
     throw_invalid_argument(where, "tray_thickness", tray_thickness, "must be positive and finite");
   }
+  const ArmChain& chain = kinematics.chain(arm);
+  if (q_start.size() != chain.size()) {
+    throw_invalid_argument(
+        where, "q_start.size()", q_start.size(),
+        "needs one value per joint of the arm (" + std::to_string(chain.size()) + ")");
+  }
   if (!q_start.allFinite())
     throw_invalid_argument(where, "q_start", "non-finite", "must be finite");
-  const ArmChain& chain = model.chain(arm);
   const IkSolver solver(chain, options.ik);
   ArmMotionResult out;
   out.arm = arm;
@@ -67,8 +73,8 @@ ArmMotionResult plan_sliding_motion(const YumiModel& model, planning::Arm arm,
     }
   }
   if (!out.starts_on_path) {
-    const GraspIkResult g =
-        solve_grasp_ik(model, arm, out.contacts.front(), X_BT, tray_thickness, q_start, options.ik);
+    const GraspIkResult g = solve_grasp_ik(kinematics, arm, out.contacts.front(), X_BT,
+                                           tray_thickness, q_start, options.ik);
     if (g.status != Status::kOk) {
       out.status = g.status;
       out.ik_failure = PathIkFailure::kUnreachable;

@@ -24,7 +24,13 @@ JointLimits JointLimits::from_chain(const ArmChain& chain, double time_to_full_s
 }
 
 void JointLimits::validate() const {
-  for (int i = 0; i < kYumiJoints; ++i) {
+  const Eigen::Index n = lower.size();
+  if (n < 1 || upper.size() != n || max_velocity.size() != n || max_acceleration.size() != n) {
+    throw_invalid_argument("JointLimits", "size", n,
+                           "lower, upper, max_velocity and max_acceleration need one value per "
+                           "joint (at least one), all the same size");
+  }
+  for (int i = 0; i < n; ++i) {
     const std::string idx = "[" + std::to_string(i) + "]";
     if (!(lower[i] < upper[i]) || !std::isfinite(lower[i]) || !std::isfinite(upper[i])) {
       throw_invalid_argument("JointLimits", "lower" + idx, lower[i],
@@ -72,6 +78,7 @@ JointState JointTrajectory::sample(double t) const noexcept {
   st.t = t;
   if (t_.size() < 2) {
     st.q = y_.front();
+    st.qd = st.qdd = JointVector::Zero(st.q.size());
     return st;
   }
   t = std::clamp(t, 0.0, t_.back());
@@ -110,8 +117,8 @@ std::vector<JointState> JointTrajectory::sample_uniform(double period) const {
 JointVector JointTrajectory::eval(double s, JointVector& d1, JointVector& d2) const noexcept {
   const std::size_t n = y_.size() - 1;
   if (n == 0) {
-    d1.setZero();
-    d2.setZero();
+    d1.setZero(y_[0].size());
+    d2.setZero(y_[0].size());
     return y_[0];
   }
   const double sc = std::clamp(s, 0.0, static_cast<double>(n));
@@ -162,7 +169,7 @@ struct TrajectoryBuilder {
         r.hi = -1.0;
       }
     };
-    for (int j = 0; j < kYumiJoints; ++j) {
+    for (int j = 0; j < A.size(); ++j) {
       add(a0[j], b0[j] * x, A[j]);
       add(a1[j] + 2.0 * delta * b1[j], b1[j] * x, A[j]);
     }
@@ -178,7 +185,8 @@ struct TrajectoryBuilder {
     const std::size_t n = q.size() - 1;
     tr.L_ = sliding_lengths;
     tr.m_ = opt.grid_per_segment;
-    tr.M_.assign(q.size(), JointVector::Zero());
+    const Eigen::Index joints = q.front().size();
+    tr.M_.assign(q.size(), JointVector::Zero(joints));
     if (n == 0) {
       tr.t_ = {0.0};
       tr.x_ = {0.0};
@@ -189,12 +197,12 @@ struct TrajectoryBuilder {
     // Natural cubic spline, unit knot spacing: M_{i-1} + 4 M_i + M_{i+1} = 6 (second difference).
     if (n >= 2) {
       std::vector<double> c(n, 0.0);
-      std::vector<JointVector> d(n, JointVector::Zero());
+      std::vector<JointVector> d(n, JointVector::Zero(joints));
       for (std::size_t i = 1; i < n; ++i) {
         const JointVector rhs = 6.0 * (q[i + 1] - 2.0 * q[i] + q[i - 1]);
         const double denom = 4.0 - (i > 1 ? c[i - 1] : 0.0);
         c[i] = 1.0 / denom;
-        d[i] = (rhs - (i > 1 ? d[i - 1] : JointVector::Zero())) / denom;
+        d[i] = (rhs - (i > 1 ? d[i - 1] : JointVector::Zero(joints))) / denom;
       }
       tr.M_[n - 1] = d[n - 1];
       for (std::size_t i = n - 1; i-- > 1;) tr.M_[i] = d[i] - c[i] * tr.M_[i + 1];
@@ -211,7 +219,7 @@ struct TrajectoryBuilder {
     for (std::size_t k = 0; k <= K; ++k) {
       const double s = static_cast<double>(k) * delta;
       double x_max = big;
-      for (int j = 0; j < kYumiJoints; ++j) {
+      for (int j = 0; j < V.size(); ++j) {
         const double aj = std::abs(a[k][j]);
         if (aj > 1e-12) x_max = std::min(x_max, (V[j] / aj) * (V[j] / aj));
       }
@@ -291,6 +299,7 @@ TrajectoryCheck check_trajectory(const JointTrajectory& trajectory, const JointL
   }
   TrajectoryCheck c;
   c.min_position_margin = std::numeric_limits<double>::infinity();
+  c.peak_velocity = JointVector::Zero(limits.lower.size());
   const auto samples = trajectory.sample_uniform(period);
   for (const JointState& s : samples) {
     ++c.samples;
@@ -322,6 +331,12 @@ TimingResult time_parameterize(const std::vector<JointVector>& waypoints,
     throw_invalid_argument("time_parameterize", "waypoints", "empty", "is required");
   }
   for (std::size_t i = 0; i < waypoints.size(); ++i) {
+    if (waypoints[i].size() != limits.lower.size()) {
+      throw_invalid_argument("time_parameterize", "waypoints[" + std::to_string(i) + "].size()",
+                             waypoints[i].size(),
+                             "must be the number of joints of the limits (" +
+                                 std::to_string(limits.lower.size()) + ")");
+    }
     if (!waypoints[i].allFinite()) {
       throw_invalid_argument("time_parameterize", "waypoints[" + std::to_string(i) + "]",
                              "non-finite", "must be finite");

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <vector>
 
 #include <wrench_balancing/core/angles.hpp>
 #include <wrench_balancing/core/assert.hpp>
@@ -21,12 +22,12 @@ RigidTransform origin(double x, double y, double z, double roll, double pitch, d
   return X;
 }
 
-std::array<RevoluteJoint, kYumiJoints> make_joints(YumiSide side) {
+std::vector<RevoluteJoint> make_joints(YumiSide side) {
   const double h = kPi / 2.0;
   const double v_big = deg_to_rad(180.0);
   const double v_small = deg_to_rad(400.0);
   const auto names = YumiModel::joint_names(side);
-  std::array<RevoluteJoint, kYumiJoints> j;
+  std::vector<RevoluteJoint> j(kYumiJoints);
   j[0] = {names[0],
           side == YumiSide::kRight ? origin(0.05355, -0.07250, 0.41492, -0.9795, -0.5682, -2.3155)
                                    : origin(0.05355, 0.07250, 0.41492, 0.9781, -0.5716, 2.3180),
@@ -62,9 +63,24 @@ YumiModel::YumiModel(const YumiModelOptions& options) : options_(options) {
 }
 
 RigidTransform YumiModel::link7_pose(YumiSide side, const JointVector& q) const noexcept {
-  ArmChain::Frames X_B;
-  chain(side).forward_kinematics(q, X_B);
-  return X_B[kYumiJoints - 1];
+  return chain(side).last_joint_pose(q);
+}
+
+CellKinematics YumiModel::kinematics() const {
+  CellKinematics k;
+  k.name = "yumi";
+  const RigidTransform X_L7_S = link7_to_sensor(options_);
+  for (planning::Arm arm : {planning::Arm::kFirst, planning::Arm::kSecond}) {
+    ArmKinematics& a = k.arms[arm == planning::Arm::kFirst ? 0 : 1];
+    a.name = yumi_side(arm) == YumiSide::kRight ? "right" : "left";
+    a.chain = chain(arm);
+    a.X_LastSensor = X_L7_S;
+  }
+  return k;
+}
+
+CellKinematics yumi_kinematics(const YumiModelOptions& options) {
+  return YumiModel(options).kinematics();
 }
 
 RigidTransform YumiModel::link7_to_sensor(const YumiModelOptions& options) {

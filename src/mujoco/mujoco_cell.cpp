@@ -29,6 +29,7 @@ using robot::ReturnType;
 using robot::Time;
 
 constexpr std::size_t idx(int i) { return static_cast<std::size_t>(i); }
+using backend::arm_name;
 
 // MuJoCo's default error handler waits for a key press and exits; a library must not. An error
 // inside mj_step is a bug of the generated model (e.g. a stack overflow): report and abort.
@@ -95,10 +96,11 @@ RigidTransform interpolate(const RigidTransform& A, const RigidTransform& B, dou
 
 struct MujocoCell::Impl {
   struct ArmSim {
-    robot::JointVector q = robot::JointVector::Zero();
-    robot::JointVector qd = robot::JointVector::Zero();
-    robot::JointVector q_ref = robot::JointVector::Zero();
-    robot::JointVector qd_ref = robot::JointVector::Zero();
+    // Sized to the arm's joints at construction.
+    robot::JointVector q;
+    robot::JointVector qd;
+    robot::JointVector q_ref;
+    robot::JointVector qd_ref;
     RigidTransform X_BS = RigidTransform::Identity();  // sensor frame from the joints (FK)
   };
   struct GripperSim {
@@ -149,20 +151,23 @@ struct MujocoCell::Impl {
     }
     ReturnType write(const robot::JointCommand& c) noexcept override {
       if (!active()) return ReturnType::kError;
-      const auto& chain = sim_.yumi.chain(static_cast<planning::Arm>(i_));
+      const auto& chain = sim_.config.kinematics.chain(static_cast<planning::Arm>(i_));
       ArmSim& a = sim_.arms[idx(i_)];
-      if (!c.position.allFinite() || !c.velocity.allFinite() || !chain.within_limits(c.position) ||
+      // within_limits() also refuses a reference without one value per joint.
+      const bool feed_forward = c.velocity.size() != 0;
+      if ((feed_forward && c.velocity.size() != chain.size()) || !chain.within_limits(c.position) ||
+          !c.position.allFinite() || !c.velocity.allFinite() ||
           (c.position - a.q).cwiseAbs().maxCoeff() > sim_.config.max_reference_jump) {
         return ReturnType::kError;
       }
       a.q_ref = c.position;
-      a.qd_ref = c.velocity;
+      a.qd_ref = feed_forward ? c.velocity : robot::JointVector::Zero(chain.size());
       return ReturnType::kOk;
     }
     ReturnType hold() noexcept override {
       ArmSim& a = sim_.arms[idx(i_)];
       a.q_ref = a.q;
-      a.qd_ref.setZero();
+      a.qd_ref.setZero(a.q.size());
       return ReturnType::kOk;
     }
 
@@ -207,17 +212,17 @@ struct MujocoCell::Impl {
   Impl(const SimCellConfig& c, const MujocoOptions& o)
       : config(c),
         options(o),
-        yumi(c.yumi),
         rng(c.seed),
-        arm_components{Arm(*this, 0, "right arm"), Arm(*this, 1, "left arm")},
-        gripper_components{Gripper(*this, 0, "right gripper"), Gripper(*this, 1, "left gripper")},
-        sensor_components{backend::SimWrenchSensor(sensors[0], "right F/T sensor"),
-                          backend::SimWrenchSensor(sensors[1], "left F/T sensor")},
+        arm_components{Arm(*this, 0, arm_name(c, 0) + " arm"),
+                       Arm(*this, 1, arm_name(c, 1) + " arm")},
+        gripper_components{Gripper(*this, 0, arm_name(c, 0) + " gripper"),
+                           Gripper(*this, 1, arm_name(c, 1) + " gripper")},
+        sensor_components{backend::SimWrenchSensor(sensors[0], arm_name(c, 0) + " F/T sensor"),
+                          backend::SimWrenchSensor(sensors[1], arm_name(c, 1) + " F/T sensor")},
         tray_pose_component(vision) {}
 
   SimCellConfig config;
   MujocoOptions options;
-  motion::YumiModel yumi;
   std::mt19937 rng;
   Time t = 0.0;
   int substeps = 1;
@@ -242,8 +247,8 @@ struct MujocoCell::Impl {
   std::array<backend::SimWrenchSensor, 2> sensor_components;
   backend::SimTrayCamera tray_pose_component;
   std::unique_ptr<backend::SimClock> clock;
-  RigidTransform X_L7_S = RigidTransform::Identity();
-  RigidTransform X_SG = RigidTransform::Identity();
+  // TCP (frame G) in each arm's sensor frame S.
+  std::array<RigidTransform, 2> X_SG{RigidTransform::Identity(), RigidTransform::Identity()};
   RigidTransform X_BT = RigidTransform::Identity();  // simulated tray pose now
   double initial_tray_height = 0.0;
   std::array<GraspMeasurement, 2> measured{};
@@ -316,7 +321,7 @@ struct MujocoCell::Impl {
       const robot::JointVector q_old = a.q;
       a.q += alpha * (a.q_ref - a.q);
       a.qd = (a.q - q_old) / dt;
-      a.X_BS = yumi.link7_pose(motion::yumi_side(static_cast<planning::Arm>(i)), a.q) * X_L7_S;
+      a.X_BS = config.kinematics.arms[idx(i)].sensor_pose(a.q);
     }
   }
 
@@ -489,7 +494,7 @@ struct MujocoCell::Impl {
     X_BT = body_pose(d.get(), tray_body);
     const RigidTransform X_TB = X_BT.inverse();
     for (int i = 0; i < 2; ++i) {
-      const RigidTransform X_TG = X_TB * body_pose(d.get(), ids[idx(i)].tool) * X_SG;
+      const RigidTransform X_TG = X_TB * body_pose(d.get(), ids[idx(i)].tool) * X_SG[idx(i)];
       const Vector3 z_G = X_TG.linear().col(2);
       truth.contacts[idx(i)].p_T = X_TG.translation().head<2>();
       truth.contacts[idx(i)].theta = std::atan2(z_G.y(), z_G.x());
@@ -586,7 +591,7 @@ struct MujocoCell::Impl {
     const RigidTransform X_B_tray = body_pose(d.get(), tray_body);
     const Vector3 n_B = X_B_tray.linear().col(2);
     const Vector3 mid_B = X_B_tray.translation() - 0.5 * config.tray.thickness * n_B;
-    return (mid_B - (arms[idx(arm)].X_BS * X_SG).translation()).dot(n_B);
+    return (mid_B - (arms[idx(arm)].X_BS * X_SG[idx(arm)]).translation()).dot(n_B);
   }
 
   Wrench measured_wrench(int arm) const {
@@ -682,8 +687,6 @@ MujocoCell::MujocoCell(const SimCellConfig& config, const MujocoOptions& options
                    [](const ObjectEvent& a, const ObjectEvent& b) { return a.t < b.t; });
 
   // Arms on their initial grasps by IK, as the mock.
-  s.X_L7_S = motion::YumiModel::link7_to_sensor(s.yumi.options());
-  s.X_SG = s.X_L7_S.inverse() * motion::YumiModel::link7_to_tcp(s.yumi.options());
   std::array<mjcf::GripperPlacement, 2> placements{};
   for (int i = 0; i < 2; ++i) {
     const auto arm = static_cast<planning::Arm>(i);
@@ -695,20 +698,23 @@ MujocoCell::MujocoCell(const SimCellConfig& config, const MujocoOptions& options
           "must lie on the tray");
     }
     const motion::GraspIkResult ik =
-        backend::joints_at_grasp(s.yumi, arm, grasp, config.X_BT, config.tray.thickness);
+        backend::joints_at_grasp(config.kinematics, arm, grasp, config.X_BT, config.tray.thickness);
     if (ik.status != Status::kOk) {
       throw_invalid_argument("SimCellConfig", "initial_grasps[" + std::to_string(i) + "]",
                              "unreachable", "no IK solution for this grasp at this tray pose");
     }
     Impl::ArmSim& a = s.arms[idx(i)];
     a.q = a.q_ref = ik.q;
-    a.X_BS = s.yumi.link7_pose(motion::yumi_side(arm), a.q) * s.X_L7_S;
+    a.qd = a.qd_ref = robot::JointVector::Zero(ik.q.size());
+    const motion::ArmKinematics& kinematics = config.kinematics.arm(arm);
+    a.X_BS = kinematics.sensor_pose(a.q);
+    s.X_SG[idx(i)] = kinematics.sensor_to_tcp();
     s.truth.contacts[idx(i)] = grasp;
     mjcf::GripperPlacement& p = placements[idx(i)];
     p.X_BS = a.X_BS;
-    p.X_SG = s.X_SG;
+    p.X_SG = s.X_SG[idx(i)];
     const Vector3 n_S = a.X_BS.linear().transpose() * config.X_BT.linear().col(2);
-    p.upper_side = s.X_SG.linear().col(0).dot(n_S) >= 0.0 ? 1.0 : -1.0;
+    p.upper_side = p.X_SG.linear().col(0).dot(n_S) >= 0.0 ? 1.0 : -1.0;
     p.normal_S = n_S;
   }
 
@@ -798,7 +804,9 @@ void MujocoCell::advance_to(robot::Time t) {
 robot::Time MujocoCell::now() const noexcept { return impl_->t; }
 const CellTruth& MujocoCell::truth() const noexcept { return impl_->truth; }
 const SimCellConfig& MujocoCell::config() const noexcept { return impl_->config; }
-const motion::YumiModel& MujocoCell::yumi() const noexcept { return impl_->yumi; }
+const motion::CellKinematics& MujocoCell::kinematics() const noexcept {
+  return impl_->config.kinematics;
+}
 const MujocoOptions& MujocoCell::options() const noexcept { return impl_->options; }
 const std::string& MujocoCell::mjcf() const noexcept { return impl_->xml; }
 RigidTransform MujocoCell::tray_pose() const { return impl_->X_BT; }

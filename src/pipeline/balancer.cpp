@@ -71,8 +71,12 @@ void BalancerOptions::validate() const {
       throw_invalid_argument(kWhere, tool + ".p_SoC/bias_S", "non-finite", "must be finite");
     }
   }
-  if (yumi.with_ft_sensor) positive("yumi.ft_sensor_length", yumi.ft_sensor_length);
-  non_negative("yumi.tcp_offset", yumi.tcp_offset);
+  if (kinematics.empty()) {
+    throw_invalid_argument(kWhere, "kinematics", "empty",
+                           "the cell's arm chains are required (e.g. motion::yumi_kinematics() or "
+                           "urdf::load_cell_kinematics())");
+  }
+  kinematics.validate();
   estimator.filter.validate();
   estimator.detector.validate();
   safety.validate();
@@ -82,7 +86,6 @@ Balancer::Balancer(const robot::Cell& cell, BalancePlanner& planner, const Balan
     : cell_(cell),
       planner_(planner),
       options_(options),
-      yumi_(options.yumi),
       monitor_(options.safety),
       estimator_(options.estimator) {
   if (!cell.complete()) {
@@ -208,7 +211,7 @@ void Balancer::stream_holds(int except_arm) noexcept {
     if (i == except_arm) continue;
     robot::JointCommand cmd;
     cmd.position = hold_q_[k(i)];
-    cmd.velocity.setZero();
+    cmd.velocity.setZero(cmd.position.size());
     cell_.arms[k(i)]->write(cmd);
   }
 }
@@ -227,12 +230,19 @@ bool Balancer::read_inputs(Time now) {
   const RigidTransform X_TB = tray_pose_.X_BT.inverse();
   for (int i = 0; i < 2; ++i) {
     const auto arm = static_cast<planning::Arm>(i);
-    const RigidTransform X_TG = X_TB * yumi_.chain(arm).tip_pose(joints_[k(i)].position);
+    const motion::ArmKinematics& kinematics = options_.kinematics.arm(arm);
+    if (joints_[k(i)].position.size() != kinematics.size()) {
+      // A reading without one value per joint cannot go through the kinematics: invalid data.
+      telemetry_.load[k(i)] = Wrench(Vector3::Constant(std::nan("")), Vector3::Zero());
+      ok = false;
+      continue;
+    }
+    const RigidTransform X_TG = X_TB * kinematics.tcp_pose(joints_[k(i)].position);
     const Vector3 z_G = X_TG.linear().col(2);
     telemetry_.grasps[k(i)] = {X_TG.translation().head<2>(), std::atan2(z_G.y(), z_G.x())};
     estimation::RawWrenchSample raw;
     raw.F_So_S_raw = samples_[k(i)].F_S;
-    raw.X_BS = yumi_.sensor_pose(motion::yumi_side(arm), joints_[k(i)].position);
+    raw.X_BS = kinematics.sensor_pose(joints_[k(i)].position);
     raw.X_BT = tray_pose_.X_BT;
     raw.p_TG = Vector3(telemetry_.grasps[k(i)].p_T.x(), telemetry_.grasps[k(i)].p_T.y(), 0.0);
     const estimation::PreprocessedWrench pre =
@@ -505,7 +515,8 @@ PlanRequest Balancer::make_request() {
   const RigidTransform X_TB = request.X_BT.inverse();
   for (int i = 0; i < 2; ++i) {
     const RigidTransform X_TG =
-        X_TB * yumi_.chain(static_cast<planning::Arm>(i)).tip_pose(joints_[k(i)].position);
+        X_TB *
+        options_.kinematics.chain(static_cast<planning::Arm>(i)).tip_pose(joints_[k(i)].position);
     const Vector3 z_G = X_TG.linear().col(2);
     request.grasps[k(i)] = {X_TG.translation().head<2>(), std::atan2(z_G.y(), z_G.x())};
   }

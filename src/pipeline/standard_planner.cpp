@@ -61,8 +61,13 @@ PredictedBalance predict_balance(const Vector2& p1, const Vector2& p2, const Vec
 StandardPlanner::StandardPlanner(const StandardPlannerConfig& config)
     : config_(config),
       dmg_(planning::Dmg::build(config.tray, config.gripper, config.dmg)),
-      yumi_(config.yumi),
-      reach_cache_(yumi_, dmg_, config.tray.thickness, config.reach) {
+      reach_cache_(config_.kinematics, dmg_, config.tray.thickness, config.reach) {
+  if (config_.kinematics.empty()) {
+    throw_invalid_argument("StandardPlannerConfig", "kinematics", "empty",
+                           "the cell's arm chains are required (e.g. motion::yumi_kinematics() or "
+                           "urdf::load_cell_kinematics())");
+  }
+  config_.kinematics.validate();
   if (!config_.regions_set) {
     config_.regions = optimization::side_regions(config_.tray, config_.gripper, 0.005, 0.0,
                                                  config_.unreachable_edges);
@@ -293,8 +298,9 @@ std::unique_ptr<BalancePlan> StandardPlanner::plan(const PlanRequest& request) {
       const planning::NodeGrasp g =
           planning::select_target(dmg_, p, search, &reach_[k(i)]->forbidden, nullptr, &objects_);
       if (g.status == Status::kOk &&
-          motion::turn_reachable(yumi_, static_cast<planning::Arm>(i), dmg_, *reach_[k(i)],
-                                 config_.tray.thickness, g.node, g.theta, config_.reach)) {
+          motion::turn_reachable(config_.kinematics, static_cast<planning::Arm>(i), dmg_,
+                                 *reach_[k(i)], config_.tray.thickness, g.node, g.theta,
+                                 config_.reach)) {
         angles[g.node] = g.theta;
       }
     }
@@ -366,8 +372,9 @@ std::unique_ptr<BalancePlan> StandardPlanner::plan(const PlanRequest& request) {
         continue;
       }
       try {
-        m = motion::plan_sliding_motion(yumi_, static_cast<planning::Arm>(arm), path, request.X_BT,
-                                        config_.tray.thickness, request.q[k(arm)], config_.motion);
+        m = motion::plan_sliding_motion(config_.kinematics, static_cast<planning::Arm>(arm), path,
+                                        request.X_BT, config_.tray.thickness, request.q[k(arm)],
+                                        config_.motion);
       } catch (const std::invalid_argument& e) {  // bad input only: other errors are bugs
         return fail(Status::kInvalidInput, std::string("motion: ") + e.what());
       }

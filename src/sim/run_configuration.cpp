@@ -82,7 +82,7 @@ pipeline::BalancerOptions balancer_options_from(const scenario::Scenario& s,
                                                 const model::ArmLoadLimits& limits) {
   pipeline::BalancerOptions o;
   o.tools = cell.tools;
-  o.yumi = cell.yumi;
+  o.kinematics = cell.kinematics;
   o.tray_thickness = s.tray.thickness;
   o.estimator.filter.observation_covariance = s.estimation.observation_noise * Matrix3::Identity();
   o.estimator.filter.process_noise = s.estimation.process_noise * Matrix2::Identity();
@@ -164,6 +164,7 @@ RunConfiguration configure(const scenario::Scenario& s) {
   RunConfiguration r;
   r.cell = cell_config_from(s, limits);
   r.planner = planner_config_from(s, limits);
+  r.planner.kinematics = r.cell.kinematics;
   r.balancer = balancer_options_from(s, r.cell, limits);
   r.duration = s.simulation.duration;
   return r;

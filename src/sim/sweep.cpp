@@ -106,7 +106,7 @@ double initial_load_fraction(const scenario::Scenario& s, const model::ArmLoadLi
 scenario::Scenario sweep_scenario(std::uint32_t seed) {
   std::mt19937 rng(seed);
   std::uniform_int_distribution<int> count(1, 4);
-  const motion::YumiModel yumi{motion::YumiModelOptions{}};
+  const motion::CellKinematics yumi = motion::yumi_kinematics();
   for (;;) {
     scenario::Scenario s = scenario::load_scenario_string(kSweepBase, "<sweep episode>");
     s.name = "sweep " + std::to_string(seed);

@@ -324,3 +324,52 @@ RigidTransform ChainDescription::last_joint_pose(const Eigen::VectorXd& q) const
 }
 
 }  // namespace wrench_balancing::urdf
+
+namespace wrench_balancing::urdf {
+
+motion::ArmChain to_kinematic_chain(const ChainDescription& description) {
+  if (description.size() > kMaxArmJoints) {
+    throw_invalid_argument("urdf::to_kinematic_chain", "joints.size()", description.joints.size(),
+                           "the chain '" + description.base_link + "' -> '" + description.tip_link +
+                               "' has more moving joints than the " +
+                               std::to_string(kMaxArmJoints) + " an arm may have (kMaxArmJoints)");
+  }
+  return motion::ArmChain(description.joints, description.X_LastTcp);
+}
+
+motion::CellKinematics cell_kinematics(const UrdfModel& model, const std::string& base_link,
+                                       const std::array<ArmSpec, 2>& arms) {
+  const std::string base = base_link.empty() ? model.root_link() : base_link;
+  motion::CellKinematics cell;
+  cell.name = model.name();
+  for (std::size_t i = 0; i < arms.size(); ++i) {
+    const ArmSpec& spec = arms[i];
+    const std::string where = "urdf::cell_kinematics (" + model.source() + ")";
+    const std::string field = "arms[" + std::to_string(i) + "]" +
+                              (spec.name.empty() ? std::string() : " (" + spec.name + ")");
+    const ChainDescription d = model.chain(base, spec.tip_link, spec.options);
+    if (!spec.base_link.empty() && spec.base_link != base) {
+      // The arm's own base must hang rigidly below the cell's: the same moving joints either way.
+      const ChainDescription own = model.chain(spec.base_link, spec.tip_link, spec.options);
+      if (own.size() != d.size()) {
+        throw_invalid_argument(where, field + ".base_link", "'" + spec.base_link + "'",
+                               "moving joints lie between the cell's base '" + base +
+                                   "' and this arm's base; both arms need one fixed frame");
+      }
+    }
+    motion::ArmKinematics& arm = cell.arms[i];
+    arm.name = spec.name;
+    arm.chain = to_kinematic_chain(d);
+    arm.X_LastSensor = d.X_LastSensor.value_or(RigidTransform::Identity());
+    arm.home = spec.home;
+  }
+  cell.validate();
+  return cell;
+}
+
+motion::CellKinematics load_cell_kinematics(const std::string& path, const std::string& base_link,
+                                            const std::array<ArmSpec, 2>& arms) {
+  return cell_kinematics(UrdfModel::from_file(path), base_link, arms);
+}
+
+}  // namespace wrench_balancing::urdf

@@ -48,8 +48,8 @@ struct EgmArm::Impl {
   bool active = false;
   robot::JointState state;    // latest feedback
   double feedback_clock = 0;  // robot-side time of `state` [s]
-  robot::JointVector q_ref = robot::JointVector::Zero();
-  robot::JointVector qd_ref = robot::JointVector::Zero();
+  robot::JointVector q_ref = robot::JointVector::Zero(motion::kYumiJoints);
+  robot::JointVector qd_ref = robot::JointVector::Zero(motion::kYumiJoints);
   bool hold_valid = false;  // q_ref holds a measured position (or an accepted reference)
   robot::Time last_write = -std::numeric_limits<double>::infinity();
   EgmArmStatus status;
@@ -65,7 +65,7 @@ struct EgmArm::Impl {
       q_ref = state.position;
       hold_valid = true;
     }
-    qd_ref.setZero();
+    qd_ref.setZero(motion::kYumiJoints);
     status.holding = true;
     last_write = -std::numeric_limits<double>::infinity();
   }
@@ -86,7 +86,7 @@ struct EgmArm::Impl {
     if (status.has_feedback && dt > 0.0 && dt <= kMaxVelocityGap) {
       state.velocity = (m.q - state.position) / dt;
     } else {
-      state.velocity.setZero();
+      state.velocity.setZero(motion::kYumiJoints);
     }
     feedback_clock = t_robot;
     state.position = m.q;
@@ -102,7 +102,7 @@ struct EgmArm::Impl {
     if (m.has_utilization_rate) status.utilization_rate = m.utilization_rate;
     if (!hold_valid) {
       q_ref = state.position;
-      qd_ref.setZero();
+      qd_ref.setZero(motion::kYumiJoints);
       hold_valid = true;
     }
     return true;
@@ -142,7 +142,7 @@ struct EgmArm::Impl {
           hold_locked();
         }
         reply.q = q_ref;
-        reply.qd = status.holding ? robot::JointVector::Zero() : qd_ref;
+        reply.qd = status.holding ? robot::JointVector::Zero(motion::kYumiJoints) : qd_ref;
       }
       reply.seqno = ++reply_seqno;
       reply.time_ms = static_cast<std::uint32_t>(std::fmod(1e3 * (now - origin), 4294967296.0));
@@ -273,7 +273,10 @@ ReturnType EgmArm::read(robot::JointState& state) noexcept {
 
 ReturnType EgmArm::write(const robot::JointCommand& command) noexcept {
   Impl& s = *impl_;
-  const bool valid = command.position.allFinite() && command.velocity.allFinite() &&
+  const bool feed_forward = command.velocity.size() != 0;
+  const bool valid = command.position.size() == motion::kYumiJoints &&
+                     (!feed_forward || command.velocity.size() == motion::kYumiJoints) &&
+                     command.position.allFinite() && command.velocity.allFinite() &&
                      (command.position.array() >= s.lower.array()).all() &&
                      (command.position.array() <= s.upper.array()).all();
   const robot::Time now = steady_now();
@@ -284,7 +287,11 @@ ReturnType EgmArm::write(const robot::JointCommand& command) noexcept {
     return ReturnType::kError;
   }
   s.q_ref = command.position;
-  s.qd_ref = command.velocity;
+  if (feed_forward) {
+    s.qd_ref = command.velocity;
+  } else {
+    s.qd_ref.setZero(motion::kYumiJoints);
+  }
   s.last_write = now;
   s.status.holding = false;
   return ReturnType::kOk;

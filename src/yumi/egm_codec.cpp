@@ -9,7 +9,7 @@
 namespace wrench_balancing::yumi {
 
 robot::JointVector abb_degrees_to_chain_radians(const AbbAxes& abb) noexcept {
-  robot::JointVector q;
+  robot::JointVector q(motion::kYumiJoints);
   for (int i = 0; i < motion::kYumiJoints; ++i) {
     const int axis = motion::kYumiAbbAxis[static_cast<std::size_t>(i)];
     const double deg = axis == 7 ? abb.axis_7 : abb.axes_1_6[static_cast<std::size_t>(axis - 1)];
@@ -20,6 +20,12 @@ robot::JointVector abb_degrees_to_chain_radians(const AbbAxes& abb) noexcept {
 
 AbbAxes chain_radians_to_abb_degrees(const robot::JointVector& q) noexcept {
   AbbAxes abb;
+  if (q.size() != motion::kYumiJoints) {
+    // Not a YuMi arm's joints: NaN everywhere (encode_sensor() checks the size first).
+    abb.axes_1_6.fill(std::numeric_limits<double>::quiet_NaN());
+    abb.axis_7 = std::numeric_limits<double>::quiet_NaN();
+    return abb;
+  }
   for (int i = 0; i < motion::kYumiJoints; ++i) {
     const int axis = motion::kYumiAbbAxis[static_cast<std::size_t>(i)];
     const double deg = rad_to_deg(q[i]);
@@ -101,6 +107,11 @@ EgmDecodeStatus EgmCodec::decode_robot(const std::uint8_t* data, std::size_t siz
 
 std::size_t EgmCodec::encode_sensor(const EgmSensorMessage& in, std::uint8_t* buffer,
                                     std::size_t capacity) noexcept {
+  // A reference that is not one finite value per YuMi joint is never put on the wire.
+  if (in.q.size() != motion::kYumiJoints || in.qd.size() != motion::kYumiJoints ||
+      !in.q.allFinite() || !in.qd.allFinite()) {
+    return 0;
+  }
   abb::egm::EgmSensor& m = impl_->sensor;
   try {
     abb::egm::EgmHeader* header = m.mutable_header();

@@ -184,6 +184,37 @@ TEST(Layering, PublicHeadersDoNotLeakHeavyDependencies) {
                                    << leaks.str();
 }
 
+// The wrench_balancing headers a file includes, directly or through other wrench_balancing
+// headers (into `seen`).
+void include_closure(const fs::path& file, std::set<std::string>& seen) {
+  for (const Include& inc : includes_of(file)) {
+    if (included_layer(inc.target).empty() || !seen.insert(inc.target).second) continue;
+    include_closure(kRoot / "include" / inc.target, seen);
+  }
+}
+
+// The Balancer and the StandardPlanner take the cell's kinematics as data (docs/
+// bring_your_own_robot.md): nothing they are built from may know about a particular robot.
+TEST(Layering, ThePipelineIncludesNoRobotSpecificHeader) {
+  std::ostringstream found;
+  for (const fs::path& f : library_files()) {
+    if (layer_of(f) != "pipeline") continue;
+    std::set<std::string> closure;
+    include_closure(f, closure);
+    for (const std::string& header : closure) {
+      if (header.find("yumi") != std::string::npos || header.find("ur5e") != std::string::npos) {
+        found << "  " << fs::relative(f, kRoot).string() << " -> " << header << "\n";
+      }
+    }
+  }
+  EXPECT_TRUE(found.str().empty()) << "pipeline files that reach a robot's own header:\n"
+                                   << found.str();
+  // The check itself: the YuMi adapter does reach the YuMi model.
+  std::set<std::string> adapter;
+  include_closure(kRoot / "include/wrench_balancing/yumi/egm_arm.hpp", adapter);
+  EXPECT_EQ(adapter.count("wrench_balancing/motion/yumi_model.hpp"), 1u);
+}
+
 TEST(Layering, TheCheckSeesAViolation) {
   // The rule engine itself: a pipeline header including the mock would be refused, a backend
   // including the pipeline too, and a math layer including the robot interfaces.

@@ -53,7 +53,7 @@ const std::vector<RigidTransform>& cold_targets() {
 
 struct WarmPath {
   std::vector<RigidTransform> poses;
-  JointVector q0;
+  JointVector q0(kYumiJoints);
 };
 const WarmPath& warm_path() {
   static const WarmPath path = [] {
@@ -182,7 +182,7 @@ struct KdlArm {
 };
 
 JointVector from_kdl(const KDL::JntArray& q) {
-  JointVector v;
+  JointVector v(kYumiJoints);
   for (int i = 0; i < 7; ++i) v[i] = q(static_cast<unsigned>(i));
   return v;
 }

@@ -17,6 +17,7 @@
 #include <wrench_balancing/backend/simulated_cell.hpp>
 #include <wrench_balancing/estimation/com_estimator.hpp>
 #include <wrench_balancing/model/wrench_model.hpp>
+#include <wrench_balancing/motion/yumi_model.hpp>
 #include <wrench_balancing/pipeline/standard_planner.hpp>
 #include <wrench_balancing/planning/targets.hpp>
 
@@ -26,15 +27,22 @@ using namespace wrench_balancing;
 
 /// The planner of the first wave, for comparison: no reach flood, the far (-y) edge left out of
 /// Problem 1's regions by hand, and the motion step finding out what the arms cannot reach.
-pipeline::StandardPlannerConfig without_reach() {
+/// Today's planner for the YuMi cell.
+pipeline::StandardPlannerConfig with_reach() {
   pipeline::StandardPlannerConfig c;
+  c.kinematics = motion::yumi_kinematics();
+  return c;
+}
+
+pipeline::StandardPlannerConfig without_reach() {
+  pipeline::StandardPlannerConfig c = with_reach();
   c.use_reach = false;
   c.unreachable_edges = {0};
   return c;
 }
 
 struct ReplanSetup {
-  pipeline::StandardPlanner planner{pipeline::StandardPlannerConfig{}};
+  pipeline::StandardPlanner planner{with_reach()};
   pipeline::StandardPlanner planner_without_reach{without_reach()};
   std::vector<pipeline::PlanRequest> requests;
   std::vector<std::vector<estimation::ComMeasurement>> samples;  ///< 1 s at 100 Hz per request

@@ -63,7 +63,7 @@ Csv read_csv(const std::string& path) {
 }
 
 motion::JointVector json_joints(const nlohmann::json& j) {
-  motion::JointVector q;
+  motion::JointVector q(motion::kYumiJoints);
   for (int i = 0; i < 7; ++i) q[i] = j.at(static_cast<std::size_t>(i)).get<double>();
   return q;
 }

@@ -14,10 +14,12 @@ TEST(BalancerEndToEnd, TorqueBalancingOnThePaperTray) {
       model::PlacedObject::box("cup", Vector2(0.06, 0.05), 0.05, 0.05, 0.08, 0.1));
   mock::MockCell sim(cell);
   StandardPlannerConfig planner_config;
+  planner_config.kinematics = cell.kinematics;
   planner_config.weights.alpha = 0.0;
   planner_config.weights.beta = 100.0;
   StandardPlanner planner(planner_config);
   BalancerOptions options;
+  options.kinematics = cell.kinematics;
   options.tools = cell.tools;
   options.tray_thickness = cell.tray.thickness;
   Balancer balancer(sim.cell(), planner, options);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <wrench_balancing/mock/mock_cell.hpp>
+#include <wrench_balancing/motion/yumi_model.hpp>
 #include <wrench_balancing/pipeline/balancer.hpp>
 #include <wrench_balancing/pipeline/standard_planner.hpp>
 
@@ -54,7 +55,9 @@ struct FaultRun {
 class FaultEpisode : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    planner_ = std::make_unique<StandardPlanner>(StandardPlannerConfig{});
+    StandardPlannerConfig config;
+    config.kinematics = motion::yumi_kinematics();
+    planner_ = std::make_unique<StandardPlanner>(config);
   }
   static void TearDownTestSuite() { planner_.reset(); }
 
@@ -66,6 +69,7 @@ class FaultEpisode : public ::testing::Test {
     config.faults = faults;
     mock::MockCell sim(config);
     BalancerOptions options;
+    options.kinematics = config.kinematics;
     options.tools = config.tools;
     options.tray_thickness = config.tray.thickness;
     Balancer balancer(sim.cell(), *planner_, options);

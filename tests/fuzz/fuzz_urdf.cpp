@@ -5,8 +5,8 @@
 //   exception caught here);
 // - a chain that loads is usable: every joint origin finite with lower < upper (finite) and a
 //   positive finite velocity, the fixed frames finite, and the forward kinematics at q = 0 finite;
-// - a 6- or 7-joint chain converts with to_kinematic_chain<N>() or is refused by it with
-//   std::invalid_argument.
+// - a chain converts with to_kinematic_chain(), or is refused by it with std::invalid_argument
+//   when it has more joints than an arm may have.
 
 #include <algorithm>
 #include <cmath>
@@ -26,12 +26,14 @@ namespace wb = wrench_balancing;
 
 bool finite(const wb::RigidTransform& X) { return X.matrix().allFinite(); }
 
-template <int N>
-void try_fixed_size(const wb::urdf::ChainDescription& d) {
-  if (d.size() != N) return;
+// A chain converts to the motion layer's, or is refused with std::invalid_argument (more joints
+// than an arm may have).
+void try_motion_chain(const wb::urdf::ChainDescription& d) {
   try {
-    static_cast<void>(wb::urdf::to_kinematic_chain<N>(d));
+    const wb::motion::ArmChain chain = wb::urdf::to_kinematic_chain(d);
+    WB_FUZZ_CHECK(chain.size() == d.size(), "a converted chain with another joint count");
   } catch (const std::invalid_argument&) {
+    WB_FUZZ_CHECK(d.size() > wb::kMaxArmJoints, "a chain of an arm's size refused");
   }
 }
 
@@ -52,8 +54,7 @@ void check_chain(const wb::urdf::ChainDescription& d) {
   WB_FUZZ_CHECK(finite(d.X_LastTip) && finite(d.X_LastTcp), "a tip or TCP frame not finite");
   const Eigen::VectorXd q = Eigen::VectorXd::Zero(d.size());
   WB_FUZZ_CHECK(finite(d.last_joint_pose(q)), "forward kinematics at q = 0 not finite");
-  try_fixed_size<6>(d);
-  try_fixed_size<7>(d);
+  try_motion_chain(d);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include <wrench_balancing/backend/simulated_cell.hpp>
 #include <wrench_balancing/loopback/loopback_cell.hpp>
+#include <wrench_balancing/motion/yumi_model.hpp>
 #include <wrench_balancing/pipeline/balancer.hpp>
 #include <wrench_balancing/pipeline/standard_planner.hpp>
 
@@ -26,6 +27,7 @@ inline backend::SimCellConfig cup_cell() {
 /// under test (measured: stale_wrench at a load average of 4.8).
 inline pipeline::BalancerOptions balancer_options(const backend::SimCellConfig& config) {
   pipeline::BalancerOptions options;
+  options.kinematics = config.kinematics;
   options.tools = config.tools;
   options.tray_thickness = config.tray.thickness;
   options.safety.max_wrench_age = LoopbackCellOptions().stale_data_age;
@@ -35,7 +37,11 @@ inline pipeline::BalancerOptions balancer_options(const backend::SimCellConfig& 
 
 /// The paper tray's planner, built once per test process (its DMG takes a while).
 inline pipeline::StandardPlanner& shared_planner() {
-  static pipeline::StandardPlanner planner{pipeline::StandardPlannerConfig{}};
+  static pipeline::StandardPlanner planner{[] {
+    pipeline::StandardPlannerConfig config;
+    config.kinematics = motion::yumi_kinematics();
+    return config;
+  }()};
   return planner;
 }
 

@@ -41,7 +41,7 @@ Wrench measured_grasp_wrench(MockCell& sim, int i) {
   EXPECT_EQ(c.arms[k]->read(js), ReturnType::kOk);
   estimation::RawWrenchSample raw;
   raw.F_So_S_raw = sample.F_S;
-  raw.X_BS = sim.yumi().sensor_pose(motion::yumi_side(static_cast<planning::Arm>(i)), js.position);
+  raw.X_BS = sim.kinematics().arm(static_cast<planning::Arm>(i)).sensor_pose(js.position);
   raw.X_BT = sim.config().X_BT;
   const auto& w = sim.truth().contacts[k];
   raw.p_TG = Vector3(w.p_T.x(), w.p_T.y(), 0.0);
@@ -62,7 +62,7 @@ TEST(MockCell, PaperCellStartsOnItsGraspsWithTheLoadsOfItsStatics) {
   EXPECT_NEAR(truth.arm_force[1], 0.5 * 0.186 * kStandardGravity, 1e-9);
   // The TCP from FK sits on the grasp (IK tolerance).
   for (int i = 0; i < 2; ++i) {
-    const RigidTransform X_BG = sim.yumi()
+    const RigidTransform X_BG = sim.kinematics()
                                     .chain(static_cast<planning::Arm>(i))
                                     .tip_pose(sim.joint_positions()[static_cast<std::size_t>(i)]);
     const Vector3 p_TG = config.X_BT.inverse() * X_BG.translation();
@@ -135,6 +135,23 @@ TEST(MockCell, OverloadDropsTheTray) {
   MockCell sim(config);
   EXPECT_TRUE(sim.truth().dropped);
   EXPECT_NE(sim.truth().failure.find("arm 2 overloaded"), std::string::npos) << sim.truth().failure;
+}
+
+TEST(MockCell, RefusesAReferenceWithoutOneValuePerJoint) {
+  MockCell sim(backend::SimCellConfig::paper_cell());
+  robot::Cell c = sim.cell();
+  activate_all(c);
+  robot::JointCommand cmd;
+  cmd.position = sim.joint_positions()[0];
+  EXPECT_EQ(c.arms[0]->write(cmd), ReturnType::kOk);  // no velocity: no feed-forward
+  cmd.velocity = robot::JointVector::Zero(cmd.position.size());
+  EXPECT_EQ(c.arms[0]->write(cmd), ReturnType::kOk);
+  robot::JointCommand short_velocity = cmd;
+  short_velocity.velocity = cmd.velocity.head(6);
+  robot::JointCommand short_position = cmd;
+  short_position.position = cmd.position.head(6);
+  EXPECT_EQ(c.arms[0]->write(short_velocity), ReturnType::kError);
+  EXPECT_EQ(c.arms[0]->write(short_position), ReturnType::kError);
 }
 
 TEST(MockCell, MovingAHoldingArmDragsTheTrayAndSlidingWithBothLosesIt) {

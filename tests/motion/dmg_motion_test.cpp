@@ -4,6 +4,7 @@
 
 #include <wrench_balancing/model/tray.hpp>
 #include <wrench_balancing/motion/execution_plan.hpp>
+#include <wrench_balancing/motion/yumi_model.hpp>
 #include <wrench_balancing/planning/dmg.hpp>
 #include <wrench_balancing/planning/in_hand_planner.hpp>
 
@@ -23,7 +24,7 @@ TEST(DmgPathsToTrajectories, PaperTrayPathsSucceedWithoutJumps) {
   planning::DmgOptions dmg_options;
   dmg_options.resolution = 0.01;
   const planning::Dmg dmg = planning::Dmg::build(tray, gripper, dmg_options);
-  const YumiModel model;
+  const CellKinematics model = yumi_kinematics();
   const RigidTransform X_BT = default_tray_pose();
   // Grasps near the middle of the short edges slide along them (the balancing moves of the
   // paper's experiments: the COM shifted along y).
@@ -47,8 +48,8 @@ TEST(DmgPathsToTrajectories, PaperTrayPathsSucceedWithoutJumps) {
       const auto i = static_cast<std::size_t>(arm);
       const planning::ContactPath& path = plan.contact_paths[i];
       ASSERT_FALSE(path.empty());
-      const GraspIkResult g =
-          solve_grasp_ik(model, arm, path.front(), X_BT, tray.thickness, JointVector::Zero());
+      const GraspIkResult g = solve_grasp_ik(model, arm, path.front(), X_BT, tray.thickness,
+                                             JointVector::Zero(kYumiJoints));
       ASSERT_EQ(g.status, Status::kOk) << "arm " << i + 1;
       motions[i] = plan_sliding_motion(model, arm, path, X_BT, tray.thickness, g.q);
       const ArmMotionResult& m = motions[i];
@@ -86,14 +87,14 @@ TEST(DmgPathsToTrajectories, FarCornerTargetFailsClearly) {
   planning::InHandWorkspace ws;
   const planning::InHandPlan plan = planning::find_in_hand_paths(dmg, problem, po, ws);
   ASSERT_EQ(plan.status, Status::kOk) << plan.message;
-  const YumiModel model;
+  const CellKinematics model = yumi_kinematics();
   const RigidTransform X_BT = default_tray_pose();
   const planning::ContactPath& path = plan.contact_paths[1];
   bool far_side = false;  // does the DMG path approach from T's -y side (theta near +90 deg)?
   for (const auto& w : path) far_side |= angular_distance(w.theta, kPi / 2) < 0.6;
   if (!far_side) GTEST_SKIP() << "the DMG chose a reachable approach for this target";
-  const GraspIkResult g =
-      solve_grasp_ik(model, Arm::kSecond, path.front(), X_BT, tray.thickness, JointVector::Zero());
+  const GraspIkResult g = solve_grasp_ik(model, Arm::kSecond, path.front(), X_BT, tray.thickness,
+                                         JointVector::Zero(kYumiJoints));
   ASSERT_EQ(g.status, Status::kOk);
   MotionOptions o;
   o.ik.max_attempts = 50;

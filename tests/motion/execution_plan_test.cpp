@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <wrench_balancing/motion/execution_plan.hpp>
+#include <wrench_balancing/motion/yumi_model.hpp>
 
 namespace {
 
@@ -18,15 +19,15 @@ struct TwoArms {
   ArmMotionResult second;
 };
 
-TwoArms plan_both(const YumiModel& model) {
+TwoArms plan_both(const CellKinematics& model) {
   const RigidTransform X_BT = default_tray_pose();
   const ContactPath p1{
       {Vector2(-0.14, 0.0), 0.0}, {Vector2(-0.14, 0.06), 0.0}, {Vector2(-0.11, 0.09), -kPi / 2}};
   const ContactPath p2{{Vector2(0.14, 0.0), kPi}, {Vector2(0.14, -0.07), kPi}};
-  const GraspIkResult g1 =
-      solve_grasp_ik(model, Arm::kFirst, p1.front(), X_BT, kThickness, JointVector::Zero());
-  const GraspIkResult g2 =
-      solve_grasp_ik(model, Arm::kSecond, p2.front(), X_BT, kThickness, JointVector::Zero());
+  const GraspIkResult g1 = solve_grasp_ik(model, Arm::kFirst, p1.front(), X_BT, kThickness,
+                                          JointVector::Zero(kYumiJoints));
+  const GraspIkResult g2 = solve_grasp_ik(model, Arm::kSecond, p2.front(), X_BT, kThickness,
+                                          JointVector::Zero(kYumiJoints));
   EXPECT_EQ(g1.status, Status::kOk);
   EXPECT_EQ(g2.status, Status::kOk);
   return {plan_sliding_motion(model, Arm::kFirst, p1, X_BT, kThickness, g1.q),
@@ -34,7 +35,7 @@ TwoArms plan_both(const YumiModel& model) {
 }
 
 TEST(PlanSlidingMotion, FingersStayOnTheTrayAndEveryLimitHolds) {
-  const YumiModel model;
+  const CellKinematics model = yumi_kinematics();
   const RigidTransform X_BT = default_tray_pose();
   const TwoArms m = plan_both(model);
   for (const ArmMotionResult* r : {&m.first, &m.second}) {
@@ -65,23 +66,24 @@ TEST(PlanSlidingMotion, FingersStayOnTheTrayAndEveryLimitHolds) {
 }
 
 TEST(PlanSlidingMotion, ReportsAnUnreachablePath) {
-  const YumiModel model;
+  const CellKinematics model = yumi_kinematics();
   MotionOptions o;
   o.ik.max_attempts = 5;
   RigidTransform X_BT = default_tray_pose();
   X_BT.translation().x() += 1.5;  // the tray 1.5 m further away
-  const ArmMotionResult r = plan_sliding_motion(model, Arm::kFirst, {{Vector2(-0.14, 0.0), 0.0}},
-                                                X_BT, kThickness, JointVector::Zero(), o);
+  const ArmMotionResult r =
+      plan_sliding_motion(model, Arm::kFirst, {{Vector2(-0.14, 0.0), 0.0}}, X_BT, kThickness,
+                          JointVector::Zero(kYumiJoints), o);
   EXPECT_NE(r.status, Status::kOk);
   EXPECT_EQ(r.ik_failure, PathIkFailure::kUnreachable);
   EXPECT_NE(r.message.find("first contact"), std::string::npos) << r.message;
 }
 
 TEST(PlanSlidingMotion, RejectsBadArguments) {
-  const YumiModel model;
+  const CellKinematics model = yumi_kinematics();
   try {
     plan_sliding_motion(model, Arm::kFirst, {{Vector2(0, 0), 0.0}}, default_tray_pose(), -1.0,
-                        JointVector::Zero());
+                        JointVector::Zero(kYumiJoints));
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_EQ(std::string(e.what()),
@@ -90,7 +92,7 @@ TEST(PlanSlidingMotion, RejectsBadArguments) {
 }
 
 TEST(ExecutionPlan, OneArmHoldsAtEveryInstant) {
-  const YumiModel model;
+  const CellKinematics model = yumi_kinematics();
   const TwoArms m = plan_both(model);
   ASSERT_EQ(m.first.status, Status::kOk);
   ASSERT_EQ(m.second.status, Status::kOk);
@@ -121,7 +123,7 @@ TEST(ExecutionPlan, OneArmHoldsAtEveryInstant) {
 }
 
 TEST(ExecutionPlan, VerifierCatchesOverlappingMoves) {
-  const YumiModel model;
+  const CellKinematics model = yumi_kinematics();
   const TwoArms m = plan_both(model);
   ExecutionPlan plan = build_execution_plan({&m.first, &m.second});
   ASSERT_EQ(plan.status, Status::kOk);
@@ -133,7 +135,7 @@ TEST(ExecutionPlan, VerifierCatchesOverlappingMoves) {
 }
 
 TEST(ExecutionPlan, RejectsForcesOutsideTheGrippersLimits) {
-  const YumiModel model;
+  const CellKinematics model = yumi_kinematics();
   const TwoArms m = plan_both(model);
   GripOptions grip;
   grip.hold_force = 25.0;

@@ -28,7 +28,7 @@ TEST_P(IkPerArm, SolvesAtLeast995PercentOfRandomReachablePoses) {
   for (int i = 0; i < n; ++i) {
     const JointVector q_true = ik.random_configuration(rng);
     const RigidTransform X = chain.tip_pose(q_true);
-    const IkResult r = ik.solve(X, JointVector::Zero());
+    const IkResult r = ik.solve(X, JointVector::Zero(kYumiJoints));
     if (r.status != Status::kOk) continue;
     ++solved;
     // Independent check of every answer: FK and the joint limits.
@@ -50,8 +50,8 @@ TEST(IkSolver, IsDeterministicForEqualInputs) {
   std::mt19937 rng(5);
   for (int i = 0; i < 50; ++i) {
     const RigidTransform X = model.chain(YumiSide::kLeft).tip_pose(ik.random_configuration(rng));
-    const IkResult a = ik.solve(X, JointVector::Zero());
-    const IkResult b = ik.solve(X, JointVector::Zero());
+    const IkResult a = ik.solve(X, JointVector::Zero(kYumiJoints));
+    const IkResult b = ik.solve(X, JointVector::Zero(kYumiJoints));
     EXPECT_EQ(a.status, b.status);
     EXPECT_EQ(a.q, b.q);
     EXPECT_EQ(a.attempts, b.attempts);
@@ -89,7 +89,7 @@ TEST(IkSolver, PrefersThePreferredPostureInTheNullSpace) {
   IkOptions o;
   o.posture_gain = 0.3;
   const IkSolver ik(chain, o);
-  JointVector q0;
+  JointVector q0(kYumiJoints);
   q0 << 0.2, -1.0, 0.3, 0.4, 0.2, 0.6, -0.3;
   const RigidTransform X = chain.tip_pose(q0);
   JointVector seed = q0;
@@ -112,7 +112,7 @@ TEST(IkSolver, UnreachablePoseGivesNoSolution) {
   const IkSolver ik(model.chain(YumiSide::kRight), o);
   RigidTransform X = RigidTransform::Identity();
   X.translation() = Vector3(2.0, 0.0, 0.5);  // 2 m away: beyond the arm's reach
-  const IkResult r = ik.solve(X, JointVector::Zero());
+  const IkResult r = ik.solve(X, JointVector::Zero(kYumiJoints));
   EXPECT_EQ(r.status, Status::kNoSolution);
   EXPECT_EQ(r.attempts, 20);
   EXPECT_GT(r.position_error, 1.0);
@@ -127,13 +127,13 @@ TEST(IkSolver, BudgetCountsIterationsNotTime) {
   const IkSolver ik(model.chain(YumiSide::kRight), o);
   RigidTransform X = RigidTransform::Identity();
   X.translation() = Vector3(0.9, 0.1, 0.4);
-  const IkResult a = ik.solve(X, JointVector::Zero());
+  const IkResult a = ik.solve(X, JointVector::Zero(kYumiJoints));
   std::atomic<bool> stop{false};
   std::thread busy([&stop] {
     volatile double x = 1.0;
     while (!stop.load()) x = x * 1.0000001 + 1e-9;
   });
-  const IkResult b = ik.solve(X, JointVector::Zero());
+  const IkResult b = ik.solve(X, JointVector::Zero(kYumiJoints));
   stop = true;
   busy.join();
   EXPECT_EQ(a.status, Status::kNoSolution);
@@ -146,7 +146,7 @@ TEST(IkSolver, BudgetCountsIterationsNotTime) {
 TEST(IkSolver, NonFiniteInputIsInvalid) {
   const YumiModel model;
   const IkSolver ik(model.chain(YumiSide::kRight));
-  JointVector seed = JointVector::Zero();
+  JointVector seed = JointVector::Zero(kYumiJoints);
   seed[3] = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(ik.solve(RigidTransform::Identity(), seed).status, Status::kInvalidInput);
 }

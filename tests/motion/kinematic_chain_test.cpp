@@ -19,14 +19,14 @@ struct FkCase {
 };
 
 std::vector<FkCase> fk_cases() {
-  JointVector q1;
+  JointVector q1(kYumiJoints);
   q1 << 0.5, -1.0, 0.3, 0.4, 0.2, 0.6, -0.3;
   return {
-      {YumiSide::kRight, JointVector::Zero(), Vector3(0.56446, 0.00153, 0.41839),
+      {YumiSide::kRight, JointVector::Zero(kYumiJoints), Vector3(0.56446, 0.00153, 0.41839),
        Quaternion(0.37727, -0.87438, 0.06720, -0.29767)},
       {YumiSide::kRight, q1, Vector3(0.41235, -0.17588, 0.72086),
        Quaternion(0.61034, -0.64958, -0.19006, -0.41159)},
-      {YumiSide::kLeft, JointVector::Zero(), Vector3(0.56460, -0.00065, 0.41741),
+      {YumiSide::kLeft, JointVector::Zero(kYumiJoints), Vector3(0.56460, -0.00065, 0.41741),
        Quaternion(0.37552, 0.87516, 0.06774, 0.29748)},
       {YumiSide::kLeft, q1, Vector3(0.43413, 0.32100, 0.57747),
        Quaternion(0.06561, 0.90621, 0.35316, 0.22305)},
@@ -51,7 +51,7 @@ TEST(YumiModel, TipIsLink7TimesMountSensorAndTcp) {
     YumiModelOptions o;
     o.with_ft_sensor = sensor;
     const YumiModel model(o);
-    JointVector q;
+    JointVector q(kYumiJoints);
     q << 0.1, -0.7, 0.4, 0.2, -0.5, 0.9, 1.3;
     const RigidTransform X_L7 = model.link7_pose(YumiSide::kRight, q);
     const RigidTransform X_G = model.chain(YumiSide::kRight).tip_pose(q);
@@ -71,7 +71,7 @@ TEST(YumiModel, ArmOneIsTheRightArm) {
   EXPECT_EQ(&model.chain(planning::Arm::kSecond), &model.chain(YumiSide::kLeft));
   // The right shoulder is at negative y of yumi_body.
   ArmChain::Frames X;
-  model.chain(YumiSide::kRight).forward_kinematics(JointVector::Zero(), X);
+  model.chain(YumiSide::kRight).forward_kinematics(JointVector::Zero(kYumiJoints), X);
   EXPECT_LT(X[0].translation().y(), 0.0);
 }
 
@@ -101,7 +101,7 @@ TEST(KinematicChain, JacobianMatchesFiniteDifferences) {
   for (YumiSide side : {YumiSide::kRight, YumiSide::kLeft}) {
     const ArmChain& chain = model.chain(side);
     for (int trial = 0; trial < 20; ++trial) {
-      JointVector q;
+      JointVector q(kYumiJoints);
       for (int i = 0; i < 7; ++i) q[i] = u(rng);
       RigidTransform X;
       ArmChain::Jacobian J;
@@ -126,7 +126,7 @@ TEST(KinematicChain, JacobianMatchesFiniteDifferences) {
 TEST(KinematicChain, FramesChainTogether) {
   const YumiModel model;
   const ArmChain& chain = model.chain(YumiSide::kRight);
-  JointVector q;
+  JointVector q(kYumiJoints);
   q << 0.3, -0.2, 0.1, 0.5, -0.4, 0.7, 0.2;
   ArmChain::Frames X;
   chain.forward_kinematics(q, X);
@@ -141,12 +141,12 @@ TEST(KinematicChain, FramesChainTogether) {
 }
 
 TEST(KinematicChain, RejectsBadLimitsNamingTheJoint) {
-  std::array<RevoluteJoint, 1> j;
+  std::vector<RevoluteJoint> j(1);
   j[0].name = "elbow";
   j[0].lower = 1.0;
   j[0].upper = -1.0;
   try {
-    KinematicChain<1> c(j, RigidTransform::Identity());
+    KinematicChain c(j, RigidTransform::Identity());
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("joints[0] (elbow).lower = 1"), std::string::npos)
@@ -155,13 +155,19 @@ TEST(KinematicChain, RejectsBadLimitsNamingTheJoint) {
   j[0].lower = -1.0;
   j[0].upper = 1.0;
   j[0].max_velocity = 0.0;
-  EXPECT_THROW((KinematicChain<1>(j, RigidTransform::Identity())), std::invalid_argument);
+  EXPECT_THROW((KinematicChain(j, RigidTransform::Identity())), std::invalid_argument);
+  // No joints, or more than an arm may have.
+  EXPECT_THROW((KinematicChain({}, RigidTransform::Identity())), std::invalid_argument);
+  j[0].max_velocity = 1.0;
+  EXPECT_THROW((KinematicChain(std::vector<RevoluteJoint>(kMaxArmJoints + 1, j[0]),
+                               RigidTransform::Identity())),
+               std::invalid_argument);
 }
 
 TEST(KinematicChain, WithinLimitsAndClamp) {
   const YumiModel model;
   const ArmChain& c = model.chain(YumiSide::kRight);
-  JointVector q = c.upper_limits() + JointVector::Constant(0.1);
+  JointVector q = c.upper_limits() + JointVector::Constant(kYumiJoints, 0.1);
   EXPECT_FALSE(c.within_limits(q));
   EXPECT_TRUE(c.within_limits(c.clamp(q)));
   EXPECT_EQ(c.clamp(q), c.upper_limits());

@@ -6,6 +6,7 @@
 #include <wrench_balancing/motion/contact_poses.hpp>
 #include <wrench_balancing/motion/path_ik.hpp>
 #include <wrench_balancing/motion/sliding_motion.hpp>
+#include <wrench_balancing/motion/yumi_model.hpp>
 
 namespace {
 
@@ -34,14 +35,14 @@ std::vector<ContactPath> edge_paths(Arm arm) {
 class PathIkPerArm : public ::testing::TestWithParam<Arm> {};
 
 TEST_P(PathIkPerArm, EdgeSlidesSucceedWithoutJumps) {
-  const YumiModel model;
+  const CellKinematics model = yumi_kinematics();
   const Arm arm = GetParam();
   const ArmChain& chain = model.chain(arm);
   const IkSolver solver(chain);
   const RigidTransform X_BT = default_tray_pose();
   for (const ContactPath& path : edge_paths(arm)) {
-    const GraspIkResult start =
-        solve_grasp_ik(model, arm, path.front(), X_BT, kPlateThickness, JointVector::Zero());
+    const GraspIkResult start = solve_grasp_ik(model, arm, path.front(), X_BT, kPlateThickness,
+                                               JointVector::Zero(kYumiJoints));
     ASSERT_EQ(start.status, Status::kOk);
     const auto contacts = interpolate_contact_path(path);
     const auto poses = gripper_poses(contacts, X_BT, kPlateThickness, start.flip);
@@ -65,7 +66,7 @@ TEST_P(PathIkPerArm, EdgeSlidesSucceedWithoutJumps) {
 INSTANTIATE_TEST_SUITE_P(BothArms, PathIkPerArm, ::testing::Values(Arm::kFirst, Arm::kSecond));
 
 TEST(SolvePathIk, FlippingTheGripperMidPathIsAJump) {
-  const YumiModel model;
+  const CellKinematics model = yumi_kinematics();
   const IkSolver solver(model.chain(Arm::kFirst));
   const RigidTransform X_BT = default_tray_pose();
   const ContactPath path{{Vector2(-0.14, -0.02), 0.0}, {Vector2(-0.14, 0.02), 0.0}};
@@ -74,8 +75,8 @@ TEST(SolvePathIk, FlippingTheGripperMidPathIsAJump) {
   const auto flipped = gripper_poses(contacts, X_BT, kPlateThickness, GraspFlip::kDown);
   const std::size_t half = poses.size() / 2;
   for (std::size_t k = half; k < poses.size(); ++k) poses[k] = flipped[k];  // turn over
-  const GraspIkResult start =
-      solve_grasp_ik(model, Arm::kFirst, path.front(), X_BT, kPlateThickness, JointVector::Zero());
+  const GraspIkResult start = solve_grasp_ik(model, Arm::kFirst, path.front(), X_BT,
+                                             kPlateThickness, JointVector::Zero(kYumiJoints));
   ASSERT_EQ(start.status, Status::kOk);
   // Seed with the kUp solution of the first pose.
   const IkResult first = solver.solve(poses[0], start.q);
@@ -89,14 +90,14 @@ TEST(SolvePathIk, FlippingTheGripperMidPathIsAJump) {
 }
 
 TEST(SolvePathIk, UnreachablePoseFailsWithItsIndex) {
-  const YumiModel model;
+  const CellKinematics model = yumi_kinematics();
   IkOptions o;
   o.max_attempts = 10;
   const IkSolver solver(model.chain(Arm::kFirst), o);
   const RigidTransform X_BT = default_tray_pose();
   const ContactPath path{{Vector2(-0.14, -0.02), 0.0}, {Vector2(-0.14, 0.02), 0.0}};
-  const GraspIkResult start =
-      solve_grasp_ik(model, Arm::kFirst, path.front(), X_BT, kPlateThickness, JointVector::Zero());
+  const GraspIkResult start = solve_grasp_ik(model, Arm::kFirst, path.front(), X_BT,
+                                             kPlateThickness, JointVector::Zero(kYumiJoints));
   ASSERT_EQ(start.status, Status::kOk);
   auto poses = gripper_poses(interpolate_contact_path(path), X_BT, kPlateThickness, start.flip);
   poses[3].translation() += Vector3(1.5, 0.0, 0.0);  // 1.5 m further away
@@ -109,13 +110,13 @@ TEST(SolvePathIk, UnreachablePoseFailsWithItsIndex) {
 }
 
 TEST(SolvePathIk, RejectsBadArguments) {
-  const YumiModel model;
+  const CellKinematics model = yumi_kinematics();
   const IkSolver solver(model.chain(Arm::kFirst));
-  EXPECT_THROW(solve_path_ik(solver, {}, JointVector::Zero()), std::invalid_argument);
+  EXPECT_THROW(solve_path_ik(solver, {}, JointVector::Zero(kYumiJoints)), std::invalid_argument);
   PathIkOptions po;
   po.max_joint_jump = 0.0;
   try {
-    solve_path_ik(solver, {RigidTransform::Identity()}, JointVector::Zero(), po);
+    solve_path_ik(solver, {RigidTransform::Identity()}, JointVector::Zero(kYumiJoints), po);
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_EQ(std::string(e.what()),
@@ -126,7 +127,7 @@ TEST(SolvePathIk, RejectsBadArguments) {
 // The default tray pose: both arms reach their own short edge's whole band and the long edge
 // nearest the robot with the gripper level and the approach normal to the edge.
 TEST(DefaultTrayPose, BothArmsReachTheirShortEdgeAndTheNearLongEdge) {
-  const YumiModel model;
+  const CellKinematics model = yumi_kinematics();
   const RigidTransform X_BT = default_tray_pose();
   IkOptions o;
   o.max_attempts = 60;  // the wrong flip is often unreachable: do not spend 300 restarts on it
@@ -138,13 +139,13 @@ TEST(DefaultTrayPose, BothArmsReachTheirShortEdgeAndTheNearLongEdge) {
     for (double y = -0.09; y <= 0.0901; y += 0.015) {
       ++total;
       reached += solve_grasp_ik(model, arm, {Vector2(x_edge, y), theta}, X_BT, kPlateThickness,
-                                JointVector::Zero(), o)
+                                JointVector::Zero(kYumiJoints), o)
                      .status == Status::kOk;
     }
     for (double x = -0.13; x <= 0.1301; x += 0.02) {
       ++total;
       reached += solve_grasp_ik(model, arm, {Vector2(x, 0.09), -kPi / 2}, X_BT, kPlateThickness,
-                                JointVector::Zero(), o)
+                                JointVector::Zero(kYumiJoints), o)
                      .status == Status::kOk;
     }
     EXPECT_EQ(reached, total) << "arm " << static_cast<int>(arm) + 1;

@@ -9,6 +9,7 @@
 #include <wrench_balancing/model/tray.hpp>
 #include <wrench_balancing/motion/reach_map.hpp>
 #include <wrench_balancing/motion/sliding_motion.hpp>
+#include <wrench_balancing/motion/yumi_model.hpp>
 #include <wrench_balancing/pipeline/standard_planner.hpp>
 #include <wrench_balancing/planning/dmg.hpp>
 #include <wrench_balancing/planning/targets.hpp>
@@ -40,7 +41,7 @@ struct ReachFixture : ::testing::Test {
   struct Hold {
     planning::Grasp grasp;
     std::uint32_t node = 0;
-    JointVector q = JointVector::Zero();
+    JointVector q = JointVector::Zero(kYumiJoints);
   };
   Hold hold(Arm arm, const RigidTransform& X_BT) const {
     Hold h;
@@ -54,7 +55,7 @@ struct ReachFixture : ::testing::Test {
     return h;
   }
 
-  YumiModel yumi;
+  CellKinematics yumi = yumi_kinematics();
   static planning::Dmg* dmg_;
 };
 planning::Dmg* ReachFixture::dmg_ = nullptr;
@@ -154,9 +155,10 @@ TEST(StandardPlannerReach, EveryPlanWithATargetHasAMotionForBothArms) {
   // Random COMs over the tray at the default pose: with reach, no plan fails in the motion step
   // for lack of reach (before reach, 2 of 20 of `reproduce`'s torque runs did).
   pipeline::StandardPlannerConfig config;
+  config.kinematics = yumi_kinematics();
   config.dmg.resolution = 0.01;
   pipeline::StandardPlanner planner(config);
-  const YumiModel yumi;
+  const CellKinematics yumi = yumi_kinematics();
   const RigidTransform X_BT = default_tray_pose();
   pipeline::PlanRequest request;
   request.X_BT = X_BT;

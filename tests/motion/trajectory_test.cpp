@@ -33,10 +33,10 @@ TEST(TimeParameterize, StraightSegmentIsTheSynchronisedTrapezoid) {
   const JointLimits l = yumi_limits();
   TimingOptions o;
   o.grid_per_segment = 200;
-  JointVector d;
+  JointVector d(kYumiJoints);
   d << 2.4, -0.6, 0.3, 0.9, -2.0, 0.1, 0.6;
   for (double scale : {1.0, 0.05}) {  // a trapezoid with cruise, and a triangle
-    const std::vector<JointVector> q{JointVector::Zero(), scale * d};
+    const std::vector<JointVector> q{JointVector::Zero(kYumiJoints), scale * d};
     const TimingResult r = time_parameterize(q, {}, l, o);
     ASSERT_EQ(r.status, Status::kOk);
     const double T_opt = trapezoid_time(scale * d, l, o.limit_margin);
@@ -54,7 +54,7 @@ TEST(TimeParameterize, StraightSegmentIsTheSynchronisedTrapezoid) {
     EXPECT_LT(end.qd.norm(), 1e-6);
   }
   // With cruise, the limiting joint (chain 1: 2.4 rad at 180 deg/s) reaches its planned limit.
-  const TimingResult r = time_parameterize({JointVector::Zero(), d}, {}, l, o);
+  const TimingResult r = time_parameterize({JointVector::Zero(kYumiJoints), d}, {}, l, o);
   const TrajectoryCheck c = check_trajectory(r.trajectory, l, 1.0, 0.002);
   EXPECT_NEAR(c.max_velocity_ratio, o.limit_margin, 0.005);
 }
@@ -64,7 +64,7 @@ TEST(TimeParameterize, PassesThroughWaypointsWithoutStopping) {
   std::vector<JointVector> q;
   for (int i = 0; i <= 20; ++i) {
     const double s = i / 20.0;
-    JointVector v;
+    JointVector v(kYumiJoints);
     v << std::sin(2 * s), -s, -0.5 * s, std::cos(3 * s) - 1.0, 0.2 * s, -s * s, 0.4 * s;
     q.push_back(v);
   }
@@ -91,8 +91,8 @@ TEST(TimeParameterize, EverySampleOfRandomPathsIsWithinLimits) {
     // Random joint paths of 10 .. 29 waypoints, steps up to 0.15 rad per joint, bouncing off
     // 70 % of the joint ranges (sharp turns: a stress test for the acceleration limits).
     const int n = 10 + trial;
-    std::vector<JointVector> q{JointVector::Zero()};
-    JointVector dir;
+    std::vector<JointVector> q{JointVector::Zero(kYumiJoints)};
+    JointVector dir(kYumiJoints);
     for (int j = 0; j < 7; ++j) dir[j] = 0.1 * u(rng);
     for (int i = 1; i < n; ++i) {
       JointVector next = q.back();
@@ -119,7 +119,7 @@ TEST(TimeParameterize, SlidingSpeedCapIsRespectedAndBinding) {
   const JointLimits l = yumi_limits();
   // 0.2 m of sliding over 40 tiny joint steps: the sliding cap, not the joints, limits the speed.
   std::vector<JointVector> q;
-  for (int i = 0; i <= 40; ++i) q.push_back(JointVector::Constant(-0.002 * i));
+  for (int i = 0; i <= 40; ++i) q.push_back(JointVector::Constant(kYumiJoints, -0.002 * i));
   const std::vector<double> lengths(40, 0.005);
   TimingOptions o;
   o.max_sliding_speed = 0.05;
@@ -135,7 +135,7 @@ TEST(TimeParameterize, SlidingSpeedCapIsRespectedAndBinding) {
 }
 
 TEST(TimeParameterize, SingleWaypointHasZeroDuration) {
-  const JointVector q = JointVector::Constant(0.5);
+  const JointVector q = JointVector::Constant(kYumiJoints, 0.5);
   const TimingResult r = time_parameterize({q}, {}, yumi_limits());
   ASSERT_EQ(r.status, Status::kOk);
   EXPECT_EQ(r.trajectory.duration(), 0.0);
@@ -144,9 +144,9 @@ TEST(TimeParameterize, SingleWaypointHasZeroDuration) {
 
 TEST(CheckTrajectory, DetectsAViolation) {
   JointLimits l = yumi_limits();
-  JointVector d;
+  JointVector d(kYumiJoints);
   d << 2.4, -0.6, 0.3, 0.9, -2.0, 0.1, 0.6;  // long enough to cruise at the limit
-  const TimingResult r = time_parameterize({JointVector::Zero(), d}, {}, l);
+  const TimingResult r = time_parameterize({JointVector::Zero(kYumiJoints), d}, {}, l);
   ASSERT_EQ(r.status, Status::kOk);
   l.max_velocity *= 0.5;  // the trajectory was planned for twice these limits
   const TrajectoryCheck c = check_trajectory(r.trajectory, l, 1.0);
@@ -158,7 +158,8 @@ TEST(CheckTrajectory, DetectsAViolation) {
 TEST(TimeParameterize, RejectsBadInputNamingTheField) {
   const JointLimits l = yumi_limits();
   try {
-    time_parameterize({JointVector::Zero(), JointVector::Ones()}, {0.1, 0.2}, l);
+    time_parameterize({JointVector::Zero(kYumiJoints), JointVector::Ones(kYumiJoints)}, {0.1, 0.2},
+                      l);
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_EQ(std::string(e.what()),
@@ -166,7 +167,8 @@ TEST(TimeParameterize, RejectsBadInputNamingTheField) {
   }
   TimingOptions o;
   o.limit_margin = 1.5;
-  EXPECT_THROW(time_parameterize({JointVector::Zero()}, {}, l, o), std::invalid_argument);
+  EXPECT_THROW(time_parameterize({JointVector::Zero(kYumiJoints)}, {}, l, o),
+               std::invalid_argument);
   JointLimits bad = l;
   bad.max_acceleration[3] = -1.0;
   try {
@@ -176,6 +178,16 @@ TEST(TimeParameterize, RejectsBadInputNamingTheField) {
     EXPECT_EQ(std::string(e.what()),
               "JointLimits: max_acceleration[3] = -1: must be positive and finite");
   }
+  // Waypoints with another joint count than the limits, and limits of mixed sizes.
+  try {
+    time_parameterize({JointVector::Zero(6), JointVector::Ones(6)}, {}, l);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("waypoints[0].size() = 6"), std::string::npos) << e.what();
+  }
+  JointLimits mixed = l;
+  mixed.upper = JointVector::Ones(6);
+  EXPECT_THROW(mixed.validate(), std::invalid_argument);
 }
 
 }  // namespace

@@ -49,8 +49,9 @@ std::array<Wrench, 2> measured_grasp_wrenches(MujocoCell& sim, int samples) {
       cell.sensors[static_cast<std::size_t>(i)]->read(raw);
       estimation::RawWrenchSample in;
       in.F_So_S_raw = raw.F_S;
-      in.X_BS = sim.yumi().sensor_pose(motion::yumi_side(static_cast<planning::Arm>(i)),
-                                       q[static_cast<std::size_t>(i)]);
+      in.X_BS = sim.kinematics()
+                    .arm(static_cast<planning::Arm>(i))
+                    .sensor_pose(q[static_cast<std::size_t>(i)]);
       in.X_BT = sim.tray_pose();
       const auto& c = sim.truth().contacts[static_cast<std::size_t>(i)];
       in.p_TG = Vector3(c.p_T.x(), c.p_T.y(), 0.0);
@@ -215,9 +216,9 @@ TEST(MujocoCell, ComEstimateFromMeasuredWrenchesMatchesTheMasses) {
       ASSERT_EQ(cell.sensors[i]->read(raw), robot::ReturnType::kOk);
       estimation::RawWrenchSample in;
       in.F_So_S_raw = raw.F_S;
-      in.X_BS = sim.yumi().sensor_pose(motion::yumi_side(arm), q[i]);
+      in.X_BS = sim.kinematics().arm(arm).sensor_pose(q[i]);
       in.X_BT = camera.X_BT;
-      const Vector3 p_TG = X_TB * sim.yumi().chain(arm).tip_pose(q[i]).translation();
+      const Vector3 p_TG = X_TB * sim.kinematics().chain(arm).tip_pose(q[i]).translation();
       in.p_TG = Vector3(p_TG.x(), p_TG.y(), 0.0);
       const auto out = estimation::preprocess_wrench(in, config.tools[i]);
       ASSERT_EQ(out.status, Status::kOk);
@@ -272,7 +273,7 @@ void slide_arm(MujocoCell& sim, int arm, const Vector2& goal, double duration,
     planning::ContactWaypoint w = start;
     w.p_T = (1.0 - s) * start.p_T + s * goal;
     const auto ik =
-        motion::solve_grasp_ik(sim.yumi(), a, w, X_BT_seen ? *X_BT_seen : sim.config().X_BT,
+        motion::solve_grasp_ik(sim.kinematics(), a, w, X_BT_seen ? *X_BT_seen : sim.config().X_BT,
                                sim.config().tray.thickness, q);
     ASSERT_EQ(ik.status, Status::kOk);
     q = ik.q;

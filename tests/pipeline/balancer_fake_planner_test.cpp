@@ -52,6 +52,7 @@ struct Rig {
   explicit Rig(backend::SimCellConfig config, FakePlanner::Answer answer)
       : sim(config), planner(answer) {
     BalancerOptions options;
+    options.kinematics = config.kinematics;
     options.tools = config.tools;
     options.tray_thickness = config.tray.thickness;
     options.min_estimation_time = 0.5;
@@ -217,12 +218,17 @@ TEST(Balancer, EveryBrokenOptionIsRefusedByName) {
       {"preprocessing.gravity_B", [&](BalancerOptions& o) { o.preprocessing.gravity_B.x() = nan; }},
       {"tools[1].mass", [&](BalancerOptions& o) { o.tools[1].mass = nan; }},
       {"tools[0].p_SoC", [&](BalancerOptions& o) { o.tools[0].p_SoC.z() = nan; }},
-      {"ft_sensor_length", [&](BalancerOptions& o) { o.yumi.ft_sensor_length = nan; }},
+      {"kinematics", [&](BalancerOptions& o) { o.kinematics = {}; }},
+      {"arms[1] (left).home",
+       [&](BalancerOptions& o) { o.kinematics.arms[1].home = JointVector::Zero(3); }},
+      {"arms[0] (right).X_LastSensor",
+       [&](BalancerOptions& o) { o.kinematics.arms[0].X_LastSensor.translation().x() = nan; }},
       {"max_force", [&](BalancerOptions& o) { o.safety.arms[0].max_force = nan; }},
       {"max_wrench_age", [&](BalancerOptions& o) { o.safety.max_wrench_age = nan; }},
   };
   for (const auto& [field, edit] : cases) {
     BalancerOptions options;
+    options.kinematics = sim.config().kinematics;
     edit(options);
     try {
       Balancer b(sim.cell(), planner, options);
@@ -231,8 +237,10 @@ TEST(Balancer, EveryBrokenOptionIsRefusedByName) {
       EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << field << ": " << e.what();
     }
   }
-  // The defaults pass.
-  EXPECT_NO_THROW(BalancerOptions{}.validate());
+  // The defaults pass once the cell's kinematics are given (there is no default robot).
+  BalancerOptions defaults;
+  defaults.kinematics = sim.config().kinematics;
+  EXPECT_NO_THROW(defaults.validate());
 }
 
 }  // namespace

@@ -85,6 +85,7 @@ struct WorkerRig {
   WorkerRig(std::chrono::milliseconds delay, bool in_worker, double deadline)
       : sim(backend::SimCellConfig::paper_cell()), planner(delay) {
     BalancerOptions options;
+    options.kinematics = sim.config().kinematics;
     options.tools = sim.config().tools;
     options.tray_thickness = sim.config().tray.thickness;
     options.min_estimation_time = 0.3;

@@ -19,7 +19,7 @@
 namespace wrench_balancing::urdf {
 namespace {
 
-using Chain6 = motion::KinematicChain<6>;
+using Chain6 = motion::ArmChain;
 
 const std::string kCellUrdf = std::string(WRENCH_BALANCING_ROBOTS_DIR) + "/dual_ur5e.urdf";
 const std::string kPrefixes[] = {"right_", "left_"};
@@ -129,7 +129,7 @@ TEST(DualUr5eUrdf, LoaderAgreesWithKdl) {
   test::PoseError error;
   for (const std::string& p : kPrefixes) {
     const ChainDescription d = arm_chain(model, p);
-    const Chain6 chain = to_kinematic_chain<6>(d);
+    const Chain6 chain = to_kinematic_chain(d);
     const test::KdlChain kdl_tcp(*parsed, "world", p + "gripper_tcp");
     const test::KdlChain kdl_sensor(*parsed, "world", p + "ft_sensor");
     for (int k = 0; k < 200; ++k) {
@@ -160,20 +160,20 @@ TEST(DualUr5eUrdf, ArmsFaceEachOtherAcrossTheTable) {
   EXPECT_TRUE(X_left.linear().col(2).isApprox(Vector3::UnitZ(), 1e-12));
 }
 
-// A small damped least-squares IK with seeded random restarts (the library's IkSolver is for
-// 7-joint arms); accepts a solution only with every joint origin above the table top.
-std::optional<Chain6::JointVector> reach(const Chain6& chain, const RigidTransform& X_target,
+// A small damped least-squares IK with seeded random restarts, written apart from the library's
+// IkSolver; accepts a solution only with every joint origin above the table top.
+std::optional<motion::JointVector> reach(const Chain6& chain, const RigidTransform& X_target,
                                          std::mt19937& rng) {
   std::uniform_real_distribution<double> angle(-kPi, kPi);
   for (int attempt = 0; attempt < 30; ++attempt) {
-    Chain6::JointVector q;
+    motion::JointVector q(6);
     for (int i = 0; i < 6; ++i) q[i] = angle(rng);
     double lambda = 1e-3;
     for (int iteration = 0; iteration < 100 && lambda < 1e3; ++iteration) {
       Chain6::Frames X_B;
       Chain6::Jacobian J;
       chain.forward_kinematics(q, X_B);
-      Chain6::jacobian(X_B, J);
+      chain.jacobian(X_B, J);
       const Vector6 e = motion::pose_error(X_target, X_B[6]);
       if (e.head<3>().norm() < 1e-6 && e.tail<3>().norm() < 1e-6) {
         bool above_table = true;
@@ -183,7 +183,7 @@ std::optional<Chain6::JointVector> reach(const Chain6& chain, const RigidTransfo
         break;
       }
       const Matrix6 A = J * J.transpose() + lambda * Matrix6::Identity();
-      const Chain6::JointVector q_new = q + J.transpose() * A.ldlt().solve(e);
+      const motion::JointVector q_new = q + J.transpose() * A.ldlt().solve(e);
       if (motion::pose_error(X_target, chain.tip_pose(q_new)).norm() < e.norm()) {
         q = q_new;
         lambda *= 0.3;
@@ -205,7 +205,7 @@ TEST(DualUr5eUrdf, AssumedTrayGraspsAreReachable) {
   X_WorldTray.translation() = Vector3(0, 0, 0.30);
   std::mt19937 rng(3);
   for (const std::string& p : kPrefixes) {
-    const Chain6 chain = to_kinematic_chain<6>(arm_chain(model, p));
+    const Chain6 chain = to_kinematic_chain(arm_chain(model, p));
     const double s = p == "right_" ? 1.0 : -1.0;  // arm 1 holds the -x side
     std::vector<planning::ContactWaypoint> grasps;
     for (double y : {-0.09, 0.0, 0.09})

@@ -95,7 +95,8 @@ TEST(UrdfChain, ReexpressedAxesAndFoldedFixedJointsKeepForwardKinematics) {
   const auto parsed = ::urdf::parseURDF(xml);
   const test::KdlChain kdl_tcp(*parsed, "world", "tcp");
   const test::KdlChain kdl_d(*parsed, "world", "d");
-  const motion::KinematicChain<6> chain = to_kinematic_chain<6>(d);
+  const motion::ArmChain chain = to_kinematic_chain(d);
+  ASSERT_EQ(chain.size(), 6);
   std::mt19937 rng(7);
   test::PoseError tcp_error, link_error;
   for (int k = 0; k < 200; ++k) {
@@ -105,7 +106,7 @@ TEST(UrdfChain, ReexpressedAxesAndFoldedFixedJointsKeepForwardKinematics) {
     tcp_error.take_max(d.tcp_pose(q), X_kdl);
     tcp_error.take_max(chain.tip_pose(q), X_kdl);
     // An intermediate link through the joint frame and X_JointChild.
-    motion::KinematicChain<6>::Frames X_B;
+    motion::ArmChain::Frames X_B;
     chain.forward_kinematics(q, X_B);
     link_error.take_max(X_B[3] * d.X_JointChild[3], kdl_d.tip_pose(q.head(4)));
   }
@@ -364,12 +365,21 @@ TEST(UrdfChainErrors, FrameTransformOfALinkThatIsNotAttached) {
 
 TEST(UrdfChainErrors, WrongJointCount) {
   const ChainDescription d = chain_of(two_joint_arm(), "base", "tool");
-  expect_error([&] { to_kinematic_chain<6>(d); },
-               {"urdf::to_kinematic_chain<6>", "joints.size() = 2",
-                "'base' -> 'tool' has 2 moving joints; this needs exactly 6"});
   expect_error([&] { d.last_joint_pose(Eigen::VectorXd::Zero(3)); },
                {"last_joint_pose", "q.size() = 3", "number of joints, 2"});
-  EXPECT_NO_THROW(to_kinematic_chain<2>(d));
+  EXPECT_EQ(to_kinematic_chain(d).size(), 2);
+  // Eight revolute joints in a row: more than an arm may have.
+  std::string body = link("l0");
+  for (int i = 1; i <= kMaxArmJoints + 1; ++i) {
+    body +=
+        link("l" + std::to_string(i)) + joint("j" + std::to_string(i), "revolute",
+                                              "l" + std::to_string(i - 1), "l" + std::to_string(i));
+  }
+  const ChainDescription long_chain =
+      chain_of(robot(body), "l0", "l" + std::to_string(kMaxArmJoints + 1));
+  expect_error([&] { to_kinematic_chain(long_chain); },
+               {"urdf::to_kinematic_chain", "joints.size() = 8", "'l0' -> 'l8'",
+                "more moving joints than the 7 an arm may have"});
 }
 
 TEST(UrdfChainErrors, LoadChainReadsTheFile) {

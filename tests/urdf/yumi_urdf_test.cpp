@@ -32,7 +32,7 @@ urdf::ChainDescription yumi_chain(const urdf::UrdfModel& model, YumiSide side) {
 }
 
 motion::JointVector random_q(const motion::ArmChain& chain, std::mt19937& rng) {
-  motion::JointVector q;
+  motion::JointVector q(motion::kYumiJoints);
   for (int i = 0; i < motion::kYumiJoints; ++i) {
     q[i] = std::uniform_real_distribution<double>(chain.lower_limits()[i],
                                                   chain.upper_limits()[i])(rng);
@@ -73,7 +73,7 @@ TEST(YumiUrdf, ForwardKinematicsEqualsBuiltInYumiModelOnRandomConfigurations) {
   for (YumiSide side : {YumiSide::kRight, YumiSide::kLeft}) {
     const urdf::ChainDescription d = yumi_chain(model, side);
     ASSERT_TRUE(d.X_LastSensor.has_value());
-    const motion::ArmChain from_urdf = urdf::to_kinematic_chain<motion::kYumiJoints>(d);
+    const motion::ArmChain from_urdf = urdf::to_kinematic_chain(d);
     for (int k = 0; k < kRandomConfigurations; ++k) {
       const motion::JointVector q = random_q(yumi.chain(side), rng);
       const RigidTransform X_B_L7 = d.last_joint_pose(q);

@@ -38,7 +38,7 @@ RobotPacket packet(std::uint32_t seqno) {
 
 // The feedback of packet(): chain order [rad] (hand-computed, see egm_codec_test.cpp).
 robot::JointVector measured() {
-  robot::JointVector q;
+  robot::JointVector q(motion::kYumiJoints);
   q << 0.17453292519943295, -0.3490658503988659, 1.2217304763960306, 0.5235987755982988,
       -0.6981317007977318, 0.8726646259971648, -1.0471975511965976;
   return q;
@@ -160,7 +160,7 @@ TEST(EgmArm, WrittenReferenceIsSentInDegreesAndAbbOrder) {
   cmd.position = measured();
   cmd.position[2] += 0.01;  // chain joint 3 = ABB axis 7
   cmd.position[3] -= 0.02;  // chain joint 4 = ABB axis 3
-  cmd.velocity.setZero();
+  cmd.velocity.setZero(motion::kYumiJoints);
   cmd.velocity[2] = 0.5;
   ASSERT_EQ(rig.arm.write(cmd), ReturnType::kOk);
   const auto r = rig.tick();
@@ -181,7 +181,7 @@ TEST(EgmArm, WatchdogTurnsAStaleReferenceIntoHold) {
   robot::JointCommand cmd;
   cmd.position = measured();
   cmd.position[0] += 0.03;
-  cmd.velocity.setConstant(0.1);
+  cmd.velocity.setConstant(motion::kYumiJoints, 0.1);
   ASSERT_EQ(rig.arm.write(cmd), ReturnType::kOk);
   auto r = rig.tick();
   ASSERT_TRUE(r.has_value());
@@ -211,7 +211,7 @@ TEST(EgmArm, HoldSendsTheMeasuredPositionWithZeroSpeed) {
   robot::JointCommand cmd;
   cmd.position = measured();
   cmd.position[5] += 0.04;
-  cmd.velocity.setConstant(0.2);
+  cmd.velocity.setConstant(motion::kYumiJoints, 0.2);
   ASSERT_EQ(rig.arm.write(cmd), ReturnType::kOk);
   ASSERT_EQ(rig.arm.hold(), ReturnType::kOk);
   const auto r = rig.tick();
@@ -225,6 +225,7 @@ TEST(EgmArm, RejectsNanOutOfLimitAndLargeStepWithReferenceUnchanged) {
   robot::JointCommand good;
   good.position = measured();
   good.position[1] += 0.01;
+  good.velocity = robot::JointVector::Zero(motion::kYumiJoints);
   ASSERT_EQ(rig.arm.write(good), ReturnType::kOk);
 
   robot::JointCommand nan = good;
@@ -234,11 +235,15 @@ TEST(EgmArm, RejectsNanOutOfLimitAndLargeStepWithReferenceUnchanged) {
   robot::JointCommand beyond = good;
   beyond.position[1] = deg_to_rad(43.5) + 1e-6;  // chain joint 2 upper limit 43.5 deg
   robot::JointCommand jump = good;
-  jump.position[6] += 0.051;  // max_step 0.05 rad
-  for (const auto* bad : {&nan, &inf_speed, &beyond, &jump}) {
+  jump.position[6] += 0.051;              // max_step 0.05 rad
+  robot::JointCommand six_joints = good;  // not one value per YuMi joint
+  six_joints.position = good.position.head(6);
+  robot::JointCommand six_speeds = good;
+  six_speeds.velocity = good.velocity.head(6);
+  for (const auto* bad : {&nan, &inf_speed, &beyond, &jump, &six_joints, &six_speeds}) {
     EXPECT_EQ(rig.arm.write(*bad), ReturnType::kError);
   }
-  EXPECT_EQ(rig.arm.status().rejected_commands, 4u);
+  EXPECT_EQ(rig.arm.status().rejected_commands, 6u);
   const auto r = rig.tick();
   ASSERT_TRUE(r.has_value());
   // Still the good reference: axis 2 = -20 deg + 0.01 rad.

@@ -174,6 +174,8 @@ TEST(EgmCodec, SeededRandomBytesNeverDecodeAndNeverCrash) {
 TEST(EgmCodec, EncodesSensorWithFactsFieldNumbersAndAxisMapping) {
   EgmCodec codec;
   EgmSensorMessage s;
+  s.q.resize(motion::kYumiJoints);
+  s.qd.resize(motion::kYumiJoints);
   s.seqno = 7;
   s.time_ms = 99;
   s.q << 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7;     // chain order [rad]

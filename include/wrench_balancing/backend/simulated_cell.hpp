@@ -22,6 +22,7 @@
 #include <wrench_balancing/model/payload.hpp>
 #include <wrench_balancing/model/tray.hpp>
 #include <wrench_balancing/model/wrench_model.hpp>
+#include <wrench_balancing/motion/cell_kinematics.hpp>
 #include <wrench_balancing/motion/sliding_motion.hpp>
 #include <wrench_balancing/motion/yumi_model.hpp>
 #include <wrench_balancing/planning/contact_path.hpp>
@@ -78,7 +79,9 @@ struct Fault {
 struct SimCellConfig {
   model::TrayModel tray = model::TrayModel::paper_tray();
   model::GripperModel gripper = model::GripperModel::yumi_smart_gripper();
-  motion::YumiModelOptions yumi;
+  /// The arms: chains from the base frame B to the TCPs and the wrist sensors' frames. The
+  /// built-in YuMi by default; any dual-arm robot from a URDF (urdf::load_cell_kinematics).
+  motion::CellKinematics kinematics = motion::yumi_kinematics();
   /// True tray pose in the base frame.
   RigidTransform X_BT = RigidTransform::Identity();
   /// Initial grasps (arm 1 right at -x, arm 2 left at +x).
@@ -164,16 +167,24 @@ struct CellTruth {
   std::vector<model::PlacedObject> objects;  ///< on the tray now
 };
 
-/// The joints that put `arm` on `grasp` with the tray at X_BT: IK (both flips) nearest the middle
-/// of the joint ranges. Both simulated cells place their arms this way at the start, and
-/// `wrench_balancing plan` uses it for the arms' start joints.
-/// Inline (not compiled into the sim library) so that the optional MuJoCo library can use it.
-inline motion::GraspIkResult joints_at_grasp(const motion::YumiModel& yumi, planning::Arm arm,
+/// The joints that put `arm` on `grasp` with the tray at X_BT: IK (both flips) nearest the arm's
+/// preferred posture (ArmKinematics::home, or the middle of the joint ranges). Both simulated
+/// cells place their arms this way at the start, and `wrench_balancing plan` uses it for the
+/// arms' start joints. Inline (not compiled into the sim library) so that the optional MuJoCo
+/// library can use it.
+inline motion::GraspIkResult joints_at_grasp(const motion::CellKinematics& kinematics,
+                                             planning::Arm arm,
                                              const planning::ContactWaypoint& grasp,
                                              const RigidTransform& X_BT, double tray_thickness) {
-  const auto& chain = yumi.chain(arm);
-  const motion::JointVector seed = 0.5 * (chain.lower_limits() + chain.upper_limits());
-  return motion::solve_grasp_ik(yumi, arm, grasp, X_BT, tray_thickness, seed);
+  const JointVector seed = kinematics.arm(arm).preferred_posture();
+  return motion::solve_grasp_ik(kinematics, arm, grasp, X_BT, tray_thickness, seed);
+}
+
+/// The name a simulated cell gives arm i's components ("right" -> "right arm", "right F/T
+/// sensor"): the arm's name in the kinematics, or "arm1" / "arm2".
+inline std::string arm_name(const SimCellConfig& config, int i) {
+  const std::string& name = config.kinematics.arms[i == 0 ? 0 : 1].name;
+  return name.empty() ? "arm" + std::to_string(i + 1) : name;
 }
 
 /// A simulated cell on simulated time: owns every component; cell() hands out the interfaces.

@@ -23,7 +23,7 @@
 #include <string_view>
 
 #include <wrench_balancing/backend/simulated_cell.hpp>
-#include <wrench_balancing/motion/yumi_model.hpp>
+#include <wrench_balancing/motion/cell_kinematics.hpp>
 #include <wrench_balancing/robot/interfaces.hpp>
 
 namespace wrench_balancing::mock {
@@ -45,7 +45,8 @@ class MockCell final : public backend::SimulatedCell {
   std::array<robot::JointVector, 2> joint_positions() const override;
   std::string_view backend_name() const noexcept override { return "mock"; }
 
-  const motion::YumiModel& yumi() const noexcept;
+  /// The arms' kinematics (SimCellConfig::kinematics).
+  const motion::CellKinematics& kinematics() const noexcept;
 
  private:
   struct Impl;

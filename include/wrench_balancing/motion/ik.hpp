@@ -1,15 +1,18 @@
 #pragma once
 /// @file
-/// Inverse kinematics of a 7-joint arm for a full 6-D pose: a joint-limited Levenberg-Marquardt
-/// (damped least-squares Newton) iteration with a null-space preference, restarted from random
-/// joint vectors when it stalls (the idea that makes TRAC-IK robust: a local Newton solver plus
-/// seeded random restarts; the budget counts attempts and iterations, never wall-clock time).
+/// Inverse kinematics of an arm (any joint count of its chain) for a full 6-D pose: a joint-limited
+/// Levenberg-Marquardt (damped least-squares Newton) iteration with a null-space preference,
+/// restarted from random joint vectors when it stalls (the idea that makes TRAC-IK robust: a local
+/// Newton solver plus seeded random restarts; the budget counts attempts and iterations, never
+/// wall-clock time).
 ///
 /// Each iteration solves (J J^T + lambda I) y = e - J z and steps dq = J^T y + z, where e is the
 /// 6-D pose error and z the preferred joint motion (toward the preferred posture and away from
 /// the limits); the step is clamped into the joint limits and kept only if it reduces |e|
-/// (otherwise lambda grows). For the 7th degree of freedom z favours solutions near the preferred
-/// posture (the seed by default) and away from the joint limits.
+/// (otherwise lambda grows). On an arm with more than six joints z favours, in the redundant
+/// directions, solutions near the preferred posture (the seed by default) and away from the joint
+/// limits; on a six-joint arm J is square, J^T (J J^T)^-1 J z = z, and z drops out of the step (the
+/// solution set is discrete: which one is found depends on the seed alone).
 ///
 /// Determinism: restarts draw from a std::mt19937 seeded with IkOptions::seed at every solve(),
 /// and the budget is max_attempts x max_iterations, so equal inputs give equal outputs on any
@@ -19,7 +22,7 @@
 #include <random>
 
 #include <wrench_balancing/core/status.hpp>
-#include <wrench_balancing/motion/yumi_model.hpp>
+#include <wrench_balancing/motion/kinematic_chain.hpp>
 
 namespace wrench_balancing::motion {
 
@@ -40,11 +43,11 @@ struct IkOptions {
 /// Result of one IK solve. q is meaningful only when status == kOk.
 struct IkResult {
   Status status = Status::kNoSolution;  ///< kOk, kNoSolution (attempts exhausted), kInvalidInput
-  JointVector q = JointVector::Zero();  ///< joint positions [rad], within limits
-  double position_error = 0.0;          ///< [m] at q (or at the best point found)
-  double rotation_error = 0.0;          ///< [rad]
-  int iterations = 0;                   ///< total iterations over all attempts
-  int attempts = 0;                     ///< attempts started (1 = solved from the seed)
+  JointVector q;  ///< joint positions [rad], within limits (one per joint of the chain)
+  double position_error = 0.0;  ///< [m] at q (or at the best point found)
+  double rotation_error = 0.0;  ///< [rad]
+  int iterations = 0;           ///< total iterations over all attempts
+  int attempts = 0;             ///< attempts started (1 = solved from the seed)
 };
 
 /// IK for one arm. Holds a reference to the chain (which must outlive the solver) and options.
@@ -66,6 +69,7 @@ class IkSolver {
   }
 
   /// Solves X_B_Tip(q) = X_B_target from q_seed; the null space pulls toward q_preferred.
+  /// kInvalidInput when a vector does not have one value per joint or anything is not finite.
   IkResult solve(const RigidTransform& X_B_target, const JointVector& q_seed,
                  const JointVector& q_preferred) const noexcept;
 

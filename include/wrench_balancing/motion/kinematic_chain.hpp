@@ -2,16 +2,21 @@
 /// @file
 /// A serial chain of revolute joints: fixed origin transforms, each joint rotating about its own
 /// z axis, joint limits, a fixed tip (tool) transform. Forward kinematics of every frame and the
-/// geometric Jacobian, fixed-size and allocation-free (the joint count is a template argument).
+/// geometric Jacobian, allocation-free (the joint count is a run-time property of the chain, the
+/// storage inline up to kMaxArmJoints).
 
 #include <array>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include <wrench_balancing/core/assert.hpp>
 #include <wrench_balancing/core/types.hpp>
 
 namespace wrench_balancing::motion {
+
+/// Joint positions of one arm (wrench_balancing::JointVector: runtime size, inline storage).
+using JointVector = wrench_balancing::JointVector;
 
 /// One revolute joint: its frame J_i is X_{P J_i} = origin * Rz(q_i), P the previous joint frame.
 struct RevoluteJoint {
@@ -23,54 +28,68 @@ struct RevoluteJoint {
   double max_velocity = 3.14159265358979323846;  ///< [rad/s]
 };
 
-/// A serial chain of N revolute joints ending in a fixed tip frame (Pinocchio-style constant
-/// description: all methods are const, thread-safe and allocation-free).
-template <int N>
+/// A serial chain of 1 .. kMaxArmJoints revolute joints ending in a fixed tip frame
+/// (Pinocchio-style constant description: all methods are const, thread-safe and
+/// allocation-free). The joint count is a run-time property of the chain: 6 for a UR5e, 7 for a
+/// YuMi arm; vectors and Jacobians are sized to it with inline storage.
 class KinematicChain {
  public:
-  static_assert(N > 0, "a chain needs at least one joint");
-  static constexpr std::size_t kSize = static_cast<std::size_t>(N);
-  using JointVector = Eigen::Matrix<double, N, 1>;
-  /// Geometric Jacobian in the base frame: rows [linear velocity of the tip; angular velocity].
-  using Jacobian = Eigen::Matrix<double, 6, N>;
-  /// Poses in the base frame: [0 .. N-1] joint frames J_1 .. J_N (after their rotation), [N] tip.
-  using Frames = std::array<RigidTransform, kSize + 1>;
+  /// Geometric Jacobian in the base frame: rows [linear velocity of the tip; angular velocity],
+  /// one column per joint.
+  using Jacobian = Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::ColMajor, 6, kMaxArmJoints>;
+  /// Poses in the base frame: [0 .. n-1] joint frames J_1 .. J_n (after their rotation), [n] the
+  /// tip, n = size(); entries past n are unused.
+  using Frames = std::array<RigidTransform, static_cast<std::size_t>(kMaxArmJoints) + 1>;
 
   KinematicChain() = default;
 
-  /// Builds a chain; throws std::invalid_argument on a non-finite origin or bad limits.
-  KinematicChain(std::array<RevoluteJoint, kSize> joints, const RigidTransform& X_LastTip);
+  /// Builds a chain; throws std::invalid_argument for no joints or more than kMaxArmJoints, a
+  /// non-finite origin or bad limits (naming the joint).
+  KinematicChain(std::vector<RevoluteJoint> joints, const RigidTransform& X_LastTip);
 
-  static constexpr int size() noexcept { return N; }
-  const std::array<RevoluteJoint, kSize>& joints() const noexcept { return joints_; }
+  /// Number of joints (0 for a default-constructed chain, which must not be evaluated).
+  int size() const noexcept { return static_cast<int>(joints_.size()); }
+  bool empty() const noexcept { return joints_.empty(); }
+  const std::vector<RevoluteJoint>& joints() const noexcept { return joints_; }
   const RigidTransform& tip_transform() const noexcept { return X_LastTip_; }
   const JointVector& lower_limits() const noexcept { return lower_; }
   const JointVector& upper_limits() const noexcept { return upper_; }
   const JointVector& max_velocities() const noexcept { return max_velocity_; }
+  /// The middle of every joint's range.
+  JointVector mid_range() const noexcept { return 0.5 * (lower_ + upper_); }
 
-  /// True when lower <= q <= upper (+ slack) for every joint.
+  /// True when q has size() values, all within lower <= q <= upper (+ slack).
   bool within_limits(const JointVector& q, double slack = 0.0) const noexcept {
-    return ((q.array() >= lower_.array() - slack) && (q.array() <= upper_.array() + slack)).all();
+    return q.size() == lower_.size() &&
+           ((q.array() >= lower_.array() - slack) && (q.array() <= upper_.array() + slack)).all();
   }
 
-  /// q clamped into the limits.
+  /// q clamped into the limits (q must have size() values).
   JointVector clamp(const JointVector& q) const noexcept {
     return q.cwiseMax(lower_).cwiseMin(upper_);
   }
 
-  /// Poses of every joint frame and of the tip in the base frame at joint positions q [rad].
+  /// Poses of every joint frame and of the tip in the base frame at joint positions q [rad]
+  /// (size() values).
   void forward_kinematics(const JointVector& q, Frames& X_B) const noexcept;
+
+  /// Pose of the last joint's frame J_n in the base frame.
+  RigidTransform last_joint_pose(const JointVector& q) const noexcept {
+    Frames X_B;
+    forward_kinematics(q, X_B);
+    return X_B[static_cast<std::size_t>(size() - 1)];
+  }
 
   /// Pose of the tip frame in the base frame, X_B_Tip(q).
   RigidTransform tip_pose(const JointVector& q) const noexcept {
     Frames X_B;
     forward_kinematics(q, X_B);
-    return X_B[static_cast<std::size_t>(N)];
+    return X_B[static_cast<std::size_t>(size())];
   }
 
   /// Geometric Jacobian of the tip from frames computed by forward_kinematics():
   /// column i = [z_i x (p_tip - p_i); z_i], all in the base frame.
-  static void jacobian(const Frames& X_B, Jacobian& J) noexcept;
+  void jacobian(const Frames& X_B, Jacobian& J) const noexcept;
 
   /// Tip pose and geometric Jacobian at q in one pass.
   void pose_and_jacobian(const JointVector& q, RigidTransform& X_B_Tip,
@@ -78,82 +97,21 @@ class KinematicChain {
     Frames X_B;
     forward_kinematics(q, X_B);
     jacobian(X_B, J);
-    X_B_Tip = X_B[static_cast<std::size_t>(N)];
+    X_B_Tip = X_B[static_cast<std::size_t>(size())];
   }
 
  private:
-  std::array<RevoluteJoint, kSize> joints_{};
+  std::vector<RevoluteJoint> joints_;
   RigidTransform X_LastTip_ = RigidTransform::Identity();
-  std::array<Matrix3, kSize> R_origin_{};
-  std::array<Vector3, kSize> p_origin_{};
-  JointVector lower_ = JointVector::Zero();
-  JointVector upper_ = JointVector::Zero();
-  JointVector max_velocity_ = JointVector::Zero();
+  std::array<Matrix3, static_cast<std::size_t>(kMaxArmJoints)> R_origin_{};
+  std::array<Vector3, static_cast<std::size_t>(kMaxArmJoints)> p_origin_{};
+  JointVector lower_;
+  JointVector upper_;
+  JointVector max_velocity_;
 };
 
-template <int N>
-KinematicChain<N>::KinematicChain(std::array<RevoluteJoint, kSize> joints,
-                                  const RigidTransform& X_LastTip)
-    : joints_(std::move(joints)), X_LastTip_(X_LastTip) {
-  for (int i = 0; i < N; ++i) {
-    const RevoluteJoint& j = joints_[static_cast<std::size_t>(i)];
-    const std::string field = "joints[" + std::to_string(i) + "] (" + j.name + ")";
-    if (!j.origin.matrix().allFinite()) {
-      throw_invalid_argument("KinematicChain", field + ".origin", "non-finite", "must be finite");
-    }
-    if (!(j.lower < j.upper) || !std::isfinite(j.lower) || !std::isfinite(j.upper)) {
-      throw_invalid_argument("KinematicChain", field + ".lower", j.lower,
-                             "limits must be finite with lower < upper");
-    }
-    if (!(j.max_velocity > 0.0) || !std::isfinite(j.max_velocity)) {
-      throw_invalid_argument("KinematicChain", field + ".max_velocity", j.max_velocity,
-                             "must be positive and finite");
-    }
-    R_origin_[static_cast<std::size_t>(i)] = j.origin.linear();
-    p_origin_[static_cast<std::size_t>(i)] = j.origin.translation();
-    lower_[i] = j.lower;
-    upper_[i] = j.upper;
-    max_velocity_[i] = j.max_velocity;
-  }
-  if (!X_LastTip.matrix().allFinite()) {
-    throw_invalid_argument("KinematicChain", "X_LastTip", "non-finite", "must be finite");
-  }
-}
-
-template <int N>
-void KinematicChain<N>::forward_kinematics(const JointVector& q, Frames& X_B) const noexcept {
-  Matrix3 R = Matrix3::Identity();
-  Vector3 p = Vector3::Zero();
-  for (int i = 0; i < N; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    p += R * p_origin_[k];
-    // R_{B J_i} = R_{B J_{i-1}} * R_origin * Rz(q_i); Rz only mixes the first two columns.
-    const Matrix3 Ro = R * R_origin_[k];
-    const double c = std::cos(q[i]);
-    const double s = std::sin(q[i]);
-    R.col(0) = c * Ro.col(0) + s * Ro.col(1);
-    R.col(1) = c * Ro.col(1) - s * Ro.col(0);
-    R.col(2) = Ro.col(2);
-    X_B[k].linear() = R;
-    X_B[k].translation() = p;
-    X_B[k].makeAffine();
-  }
-  X_B[static_cast<std::size_t>(N)] = X_B[static_cast<std::size_t>(N - 1)] * X_LastTip_;
-}
-
-template <int N>
-void KinematicChain<N>::jacobian(const Frames& X_B, Jacobian& J) noexcept {
-  const Vector3 p_tip = X_B[static_cast<std::size_t>(N)].translation();
-  for (int i = 0; i < N; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    const Vector3 z = X_B[k].linear().col(2);
-    J.template block<3, 1>(0, i) = z.cross(p_tip - X_B[k].translation());
-    J.template block<3, 1>(3, i) = z;
-  }
-}
-
-// The YuMi's 7-joint chain is compiled once, in src/motion/kinematic_chain.cpp.
-extern template class KinematicChain<7>;
+/// One arm's chain in the motion layer (base frame B of the cell -> TCP).
+using ArmChain = KinematicChain;
 
 /// Orientation error of R_current w.r.t. R_target as a rotation vector in the base frame:
 /// exp([w]) R_current = R_target ([rad]).

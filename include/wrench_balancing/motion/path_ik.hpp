@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <string_view>
 #include <vector>
 
@@ -65,9 +66,10 @@ struct PathIkResult {
   PathIkStats stats;
 };
 
-/// Largest absolute joint difference max_i |a_i - b_i| [rad].
+/// Largest absolute joint difference max_i |a_i - b_i| [rad]; infinite when the sizes differ.
 inline double max_joint_difference(const JointVector& a, const JointVector& b) noexcept {
-  return (a - b).cwiseAbs().maxCoeff();
+  if (a.size() != b.size()) return std::numeric_limits<double>::infinity();
+  return a.size() == 0 ? 0.0 : (a - b).cwiseAbs().maxCoeff();
 }
 
 /// Solves IK for every pose in order; the first is seeded by q_start and must lie within

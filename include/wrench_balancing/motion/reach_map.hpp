@@ -28,9 +28,9 @@
 #include <vector>
 
 #include <wrench_balancing/core/status.hpp>
+#include <wrench_balancing/motion/cell_kinematics.hpp>
 #include <wrench_balancing/motion/contact_poses.hpp>
 #include <wrench_balancing/motion/ik.hpp>
-#include <wrench_balancing/motion/yumi_model.hpp>
 #include <wrench_balancing/planning/dmg.hpp>
 #include <wrench_balancing/planning/node_mask.hpp>
 #include <wrench_balancing/planning/targets.hpp>
@@ -73,25 +73,26 @@ struct ArmReach {
 /// The flood of the file comment for `arm`, whose joints are `q_now` and whose gripper holds
 /// the tray at `start` (a grasp at DMG node `start_node`), the tray at X_BT.
 /// Never throws for reachability; throws std::invalid_argument for bad options.
-ArmReach compute_arm_reach(const YumiModel& model, planning::Arm arm, const planning::Dmg& dmg,
-                           const RigidTransform& X_BT, double tray_thickness,
-                           const planning::Grasp& start, std::uint32_t start_node,
-                           const JointVector& q_now, const ReachOptions& options = {});
+ArmReach compute_arm_reach(const CellKinematics& kinematics, planning::Arm arm,
+                           const planning::Dmg& dmg, const RigidTransform& X_BT,
+                           double tray_thickness, const planning::Grasp& start,
+                           std::uint32_t start_node, const JointVector& q_now,
+                           const ReachOptions& options = {});
 
 /// True when the arm, holding node `node` of `reach` at the flood's angle and joints, can turn
 /// in place to `theta` (interpolated at the flood's resolution, local IK steps, the jump rule):
 /// e.g. to the angle a target would rather be grasped at than the one the flood arrived with.
-bool turn_reachable(const YumiModel& model, planning::Arm arm, const planning::Dmg& dmg,
+bool turn_reachable(const CellKinematics& kinematics, planning::Arm arm, const planning::Dmg& dmg,
                     const ArmReach& reach, double tray_thickness, std::uint32_t node, double theta,
                     const ReachOptions& options = {});
 
 /// Per-arm reach, recomputed only when needed: when the tray pose moved beyond the tolerances,
 /// when the arm's grasp node is not allowed in the cached flood, or when the arm's joints are
 /// more than max_joint_jump from the flood's solution at that node (another IK branch).
-/// Holds references to the model and the DMG (which must outlive it). Not thread-safe.
+/// Holds references to the kinematics and the DMG (which must outlive it). Not thread-safe.
 class ReachCache {
  public:
-  ReachCache(const YumiModel& model, const planning::Dmg& dmg, double tray_thickness,
+  ReachCache(const CellKinematics& kinematics, const planning::Dmg& dmg, double tray_thickness,
              const ReachOptions& options = {});
 
   /// The reach of `arm` for this request (see the class comment).
@@ -105,7 +106,7 @@ class ReachCache {
   bool still_valid(const ArmReach& r, const RigidTransform& X_BT, std::uint32_t start_node,
                    const JointVector& q_now) const noexcept;
 
-  const YumiModel* model_;
+  const CellKinematics* kinematics_;
   const planning::Dmg* dmg_;
   double thickness_;
   ReachOptions options_;

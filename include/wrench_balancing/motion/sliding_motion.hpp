@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
+#include <wrench_balancing/motion/cell_kinematics.hpp>
 #include <wrench_balancing/motion/contact_poses.hpp>
 #include <wrench_balancing/motion/ik.hpp>
 #include <wrench_balancing/motion/path_ik.hpp>
 #include <wrench_balancing/motion/trajectory.hpp>
-#include <wrench_balancing/motion/yumi_model.hpp>
 
 namespace wrench_balancing::motion {
 
@@ -40,15 +40,15 @@ struct ArmMotionResult {
   PathIkFailure ik_failure = PathIkFailure::kNone;
   std::size_t failed_contact = 0;  ///< index into `contacts` where the IK failed (ik_failure set)
   planning::Arm arm = planning::Arm::kFirst;
-  GraspFlip flip = GraspFlip::kUp;                     ///< which way up the gripper pinches
-  bool starts_on_path = false;                         ///< q_start already held the first contact
-  planning::ContactPath contacts;                      ///< the interpolated contact path
-  std::vector<RigidTransform> poses;                   ///< X_BG per contact
-  std::vector<JointVector> waypoints;                  ///< IK solution per contact [rad]
-  JointTrajectory trajectory;                          ///< timed, starts and ends at rest
-  double duration = 0.0;                               ///< [s]
-  double sliding_length = 0.0;                         ///< total pad travel along the tray [m]
-  JointVector peak_joint_speed = JointVector::Zero();  ///< per joint max |qd| [rad/s]
+  GraspFlip flip = GraspFlip::kUp;     ///< which way up the gripper pinches
+  bool starts_on_path = false;         ///< q_start already held the first contact
+  planning::ContactPath contacts;      ///< the interpolated contact path
+  std::vector<RigidTransform> poses;   ///< X_BG per contact
+  std::vector<JointVector> waypoints;  ///< IK solution per contact [rad]
+  JointTrajectory trajectory;          ///< timed, starts and ends at rest
+  double duration = 0.0;               ///< [s]
+  double sliding_length = 0.0;         ///< total pad travel along the tray [m]
+  JointVector peak_joint_speed;        ///< per joint max |qd| [rad/s]
   PathIkStats ik_stats;
   TrajectoryCheck check;  ///< every-sample limit verification
 };
@@ -56,13 +56,13 @@ struct ArmMotionResult {
 /// Result of solve_grasp_ik().
 struct GraspIkResult {
   Status status = Status::kNoSolution;
-  JointVector q = JointVector::Zero();
+  JointVector q;  ///< one value per joint of the arm
   GraspFlip flip = GraspFlip::kUp;
 };
 
 /// IK of one grasp (contact waypoint on the tray at X_BT) trying both flips; returns the
 /// solution nearest q_seed (max joint difference).
-GraspIkResult solve_grasp_ik(const YumiModel& model, planning::Arm arm,
+GraspIkResult solve_grasp_ik(const CellKinematics& kinematics, planning::Arm arm,
                              const planning::ContactWaypoint& w, const RigidTransform& X_BT,
                              double tray_thickness, const JointVector& q_seed,
                              const IkOptions& options = {});
@@ -74,7 +74,7 @@ GraspIkResult solve_grasp_ik(const YumiModel& model, planning::Arm arm,
 ///        seeds the first IK solve and the trajectory starts at the first contact.
 /// Throws std::invalid_argument for an empty path, non-finite inputs or bad options; failures
 /// of IK or timing are returned as a status with a message.
-ArmMotionResult plan_sliding_motion(const YumiModel& model, planning::Arm arm,
+ArmMotionResult plan_sliding_motion(const CellKinematics& kinematics, planning::Arm arm,
                                     const planning::ContactPath& path, const RigidTransform& X_BT,
                                     double tray_thickness, const JointVector& q_start,
                                     const MotionOptions& options = {});

@@ -25,22 +25,30 @@
 
 #include <wrench_balancing/core/angles.hpp>
 #include <wrench_balancing/core/status.hpp>
-#include <wrench_balancing/motion/yumi_model.hpp>
+#include <wrench_balancing/motion/kinematic_chain.hpp>
 
 namespace wrench_balancing::motion {
 
 /// Joint position, velocity and acceleration limits of one arm (rad, rad/s, rad/s^2).
+/// One value per joint in each vector; `uniform(n, ...)` or `from_chain()` make a full set.
 struct JointLimits {
-  JointVector lower = JointVector::Constant(-kPi);
-  JointVector upper = JointVector::Constant(kPi);
-  JointVector max_velocity = JointVector::Constant(kPi);
-  JointVector max_acceleration = JointVector::Constant(kPi);
+  JointVector lower;
+  JointVector upper;
+  JointVector max_velocity;
+  JointVector max_acceleration;
+
+  /// The same limits for each of n joints: [-range, range], velocity and acceleration.
+  static JointLimits uniform(int n, double range = kPi, double velocity = kPi,
+                             double acceleration = kPi) {
+    return {JointVector::Constant(n, -range), JointVector::Constant(n, range),
+            JointVector::Constant(n, velocity), JointVector::Constant(n, acceleration)};
+  }
 
   /// The chain's position and velocity limits; acceleration = max_velocity / time_to_full_speed
   /// (the YuMi publishes no acceleration limits: the controller's configuration sets them).
   static JointLimits from_chain(const ArmChain& chain, double time_to_full_speed = 0.5);
 
-  /// Throws std::invalid_argument naming the bad field.
+  /// Throws std::invalid_argument naming the bad field (including vectors of different sizes).
   void validate() const;
 };
 
@@ -67,11 +75,11 @@ struct TimingOptions {
 
 /// One sample of a joint trajectory.
 struct JointState {
-  double t = 0.0;                         ///< time from the trajectory's start [s]
-  JointVector q = JointVector::Zero();    ///< [rad]
-  JointVector qd = JointVector::Zero();   ///< [rad/s]
-  JointVector qdd = JointVector::Zero();  ///< [rad/s^2]
-  double sliding_speed = 0.0;             ///< speed of the contact along the tray [m/s]
+  double t = 0.0;              ///< time from the trajectory's start [s]
+  JointVector q;               ///< [rad], one per joint
+  JointVector qd;              ///< [rad/s]
+  JointVector qdd;             ///< [rad/s^2]
+  double sliding_speed = 0.0;  ///< speed of the contact along the tray [m/s]
 };
 
 /// A timed joint path: spline q(s) through the waypoints and the timing s(t). Starts and ends
@@ -125,8 +133,8 @@ struct TrajectoryCheck {
   double max_acceleration_ratio = 0.0;  ///< max of |qdd_j| / a_j
   double max_sliding_ratio = 0.0;       ///< max of sliding speed / max_sliding_speed
   double min_position_margin = 0.0;     ///< smallest distance to a position limit [rad] (< 0: out)
-  JointVector peak_velocity = JointVector::Zero();  ///< per joint max |qd| [rad/s]
-  double first_violation_time = -1.0;               ///< [s], -1 when none
+  JointVector peak_velocity;            ///< per joint max |qd| [rad/s]
+  double first_violation_time = -1.0;   ///< [s], -1 when none
 };
 
 /// Samples the trajectory every `period` seconds (and at its end) and checks every sample against

@@ -16,6 +16,7 @@
 
 #include <wrench_balancing/core/angles.hpp>  // users of the model work in rad (deg_to_rad, kPi)
 #include <wrench_balancing/core/types.hpp>
+#include <wrench_balancing/motion/cell_kinematics.hpp>
 #include <wrench_balancing/motion/kinematic_chain.hpp>
 #include <wrench_balancing/planning/contact_path.hpp>
 
@@ -23,9 +24,7 @@ namespace wrench_balancing::motion {
 
 /// Number of joints of one YuMi arm.
 inline constexpr int kYumiJoints = 7;
-using ArmChain = KinematicChain<kYumiJoints>;
-/// Joint positions of one arm in chain order [rad].
-using JointVector = ArmChain::JointVector;
+static_assert(kYumiJoints <= kMaxArmJoints, "a YuMi arm must fit a JointVector");
 
 /// ABB axis number of each chain joint (chain index 0..6 -> axes 1, 2, 7, 3, 4, 5, 6).
 inline constexpr std::array<int, kYumiJoints> kYumiAbbAxis = {1, 2, 7, 3, 4, 5, 6};
@@ -83,6 +82,10 @@ class YumiModel {
     return link7_pose(side, q) * link7_to_sensor(options_);
   }
 
+  /// The cell's kinematics as data, for the robot-agnostic layers (planner, Balancer, mock):
+  /// arm 1 = right, arm 2 = left, sensor frames at link 7 + link7_to_sensor().
+  CellKinematics kinematics() const;
+
   /// Link 7 -> TCP: mount (7 mm, Rz(pi)), optional F/T sensor before it, TCP offset along z.
   static RigidTransform link7_to_tcp(const YumiModelOptions& options);
 
@@ -97,5 +100,8 @@ class YumiModel {
   ArmChain right_;
   ArmChain left_;
 };
+
+/// The YuMi cell's kinematics: YumiModel(options).kinematics().
+CellKinematics yumi_kinematics(const YumiModelOptions& options = {});
 
 }  // namespace wrench_balancing::motion

@@ -22,7 +22,7 @@
 #include <string_view>
 
 #include <wrench_balancing/backend/simulated_cell.hpp>
-#include <wrench_balancing/motion/yumi_model.hpp>
+#include <wrench_balancing/motion/cell_kinematics.hpp>
 #include <wrench_balancing/robot/interfaces.hpp>
 
 namespace wrench_balancing::mujoco {
@@ -98,7 +98,8 @@ class MujocoCell final : public backend::SimulatedCell {
   std::array<robot::JointVector, 2> joint_positions() const override;
   std::string_view backend_name() const noexcept override { return "mujoco"; }
 
-  const motion::YumiModel& yumi() const noexcept;
+  /// The arms' kinematics (SimCellConfig::kinematics).
+  const motion::CellKinematics& kinematics() const noexcept;
   const MujocoOptions& options() const noexcept;
   /// The generated MJCF (for people and docs).
   const std::string& mjcf() const noexcept;

@@ -23,7 +23,7 @@
 #include <wrench_balancing/estimation/com_estimator.hpp>
 #include <wrench_balancing/estimation/ft_preprocessing.hpp>
 #include <wrench_balancing/model/tray.hpp>
-#include <wrench_balancing/motion/yumi_model.hpp>
+#include <wrench_balancing/motion/cell_kinematics.hpp>
 #include <wrench_balancing/pipeline/balance_planner.hpp>
 #include <wrench_balancing/pipeline/event_log.hpp>
 #include <wrench_balancing/pipeline/plan_worker.hpp>
@@ -96,7 +96,10 @@ struct BalancerOptions {
   /// Tool (gripper) parameters and bias below each wrist sensor (from tool calibration).
   std::array<estimation::ToolParameters, 2> tools{};
   SafetyLimits safety;
-  motion::YumiModelOptions yumi;
+  /// The cell's arms: forward kinematics puts the grasps on the tray and the sensors in the base
+  /// frame. Required (validate() refuses an empty one): e.g. motion::yumi_kinematics() for the
+  /// YuMi, urdf::load_cell_kinematics() for any robot with a URDF.
+  motion::CellKinematics kinematics;
   double tray_thickness = 0.002;      ///< [m]
   double control_period = 0.004;      ///< [s] (EGM: 250 Hz)
   double min_estimation_time = 1.0;   ///< estimate at least this long before planning [s]
@@ -269,7 +272,6 @@ class Balancer {
   robot::Cell cell_;
   BalancePlanner& planner_;
   BalancerOptions options_;
-  motion::YumiModel yumi_;
   SafetyMonitor monitor_;
   estimation::ComEstimator estimator_;
   EventLog log_;

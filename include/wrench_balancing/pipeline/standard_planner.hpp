@@ -71,7 +71,10 @@ struct StandardPlannerConfig {
   optimization::SolverOptions solver;
   planning::DmgOptions dmg;
   planning::PlannerOptions in_hand;
-  motion::YumiModelOptions yumi;
+  /// The cell's arms, for reach and the motion layer's IK and trajectories. Required (the
+  /// constructor refuses an empty one): e.g. motion::yumi_kinematics() for the YuMi,
+  /// urdf::load_cell_kinematics() for any robot with a URDF.
+  motion::CellKinematics kinematics;
   motion::MotionOptions motion;
   motion::GripOptions grip;
 };
@@ -134,7 +137,6 @@ class StandardPlanner final : public BalancePlanner {
 
   StandardPlannerConfig config_;
   planning::Dmg dmg_;
-  motion::YumiModel yumi_;
   planning::InHandWorkspace workspace_;
   planning::ObstacleSet objects_;
   std::vector<double> object_clearances_;  ///< per known object, what objects_ was grown by

@@ -69,31 +69,31 @@ class Clock {
   virtual bool simulated() const noexcept { return false; }
 };
 
-inline constexpr int kArmJoints = 7;
-/// Joint positions [rad] (or velocities [rad/s]) of one 7-DOF arm, in chain order
-/// (docs/motion.md maps chain order to ABB axis numbers).
-using JointVector = Eigen::Matrix<double, kArmJoints, 1>;
+/// Joint positions [rad] (or velocities [rad/s]) of one arm in chain order, as many as the arm
+/// has joints (wrench_balancing::JointVector: runtime size, inline storage, no allocation).
+using wrench_balancing::JointVector;
 
 /// Measured state of an arm.
 struct JointState {
   Time stamp = 0.0;
-  JointVector position = JointVector::Zero();
-  JointVector velocity = JointVector::Zero();
+  JointVector position;  ///< one value per joint of the arm
+  JointVector velocity;
 };
 
 /// A joint reference for one control tick: position [rad] and feed-forward velocity [rad/s].
 struct JointCommand {
-  JointVector position = JointVector::Zero();
-  JointVector velocity = JointVector::Zero();
+  JointVector position;  ///< one value per joint of the arm
+  JointVector velocity;  ///< one value per joint, or empty: no feed-forward (zero)
 };
 
-/// One 7-DOF arm, streamed joint references (EGM-style position control).
+/// One arm, streamed joint references (EGM-style position control).
 class Arm : public Component {
  public:
   /// Latest measured joint state.
   virtual ReturnType read(JointState& state) noexcept = 0;
-  /// Joint reference for this tick. The backend rejects (kError) a reference that is not finite,
-  /// outside the joint limits, or a jump the arm cannot follow.
+  /// Joint reference for this tick. The backend rejects (kError) a reference of the wrong size
+  /// (not one value per joint), not finite, outside the joint limits, or a jump the arm cannot
+  /// follow.
   virtual ReturnType write(const JointCommand& command) noexcept = 0;
   /// Stops at the current measured position and holds there (safety stop).
   virtual ReturnType hold() noexcept = 0;

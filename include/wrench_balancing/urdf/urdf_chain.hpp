@@ -32,6 +32,7 @@
 
 #include <wrench_balancing/core/assert.hpp>
 #include <wrench_balancing/core/types.hpp>
+#include <wrench_balancing/motion/cell_kinematics.hpp>
 #include <wrench_balancing/motion/kinematic_chain.hpp>
 
 namespace wrench_balancing::urdf {
@@ -58,7 +59,7 @@ struct ChainOptions {
   double continuous_joint_limit = 0.0;
 };
 
-/// One arm as data: what a motion::KinematicChain<N> is made of, with the joint count known
+/// One arm as data: what a motion::KinematicChain is made of, with the joint count known
 /// only at run time (6 for a UR5e, 7 for a YuMi arm), plus the fixed frames below the last
 /// joint. Frames: B = the base link; J_i = joint i's frame (z = its axis, after its rotation);
 /// J_N = the last joint's frame ("Last").
@@ -141,22 +142,34 @@ class UrdfModel {
 ChainDescription load_chain(const std::string& path, const std::string& base_link,
                             const std::string& tip_link, const ChainOptions& options = {});
 
-/// The fixed-size chain of the motion layer (FK, Jacobian, IK) from a description with exactly
-/// N joints; its tip is the TCP (X_LastTcp), as for motion::YumiModel's chains. Throws
-/// std::invalid_argument when the description has another number of joints (and whatever
-/// KinematicChain's constructor rejects).
-template <int N>
-motion::KinematicChain<N> to_kinematic_chain(const ChainDescription& description) {
-  if (description.size() != N) {
-    throw_invalid_argument("urdf::to_kinematic_chain<" + std::to_string(N) + ">", "joints.size()",
-                           description.joints.size(),
-                           "the chain '" + description.base_link + "' -> '" + description.tip_link +
-                               "' has " + std::to_string(description.joints.size()) +
-                               " moving joints; this needs exactly " + std::to_string(N));
-  }
-  std::array<motion::RevoluteJoint, static_cast<std::size_t>(N)> joints;
-  for (std::size_t i = 0; i < joints.size(); ++i) joints[i] = description.joints[i];
-  return motion::KinematicChain<N>(std::move(joints), description.X_LastTcp);
-}
+/// The motion layer's chain (FK, Jacobian, IK) from a description; its tip is the TCP
+/// (X_LastTcp), as for motion::YumiModel's chains. Throws std::invalid_argument when the
+/// description has more than kMaxArmJoints joints (and whatever KinematicChain's constructor
+/// rejects).
+motion::ArmChain to_kinematic_chain(const ChainDescription& description);
+
+/// One arm of a cell to load from a URDF.
+struct ArmSpec {
+  std::string name;  ///< for messages and component names, e.g. "right"
+  /// Optional: the arm's own base link. When given, only fixed joints may lie between the
+  /// cell's base link and it (checked); the chain is still expressed in the cell's base frame.
+  std::string base_link;
+  std::string tip_link;  ///< where the chain ends: the TCP link, or the flange with options.tcp
+  ChainOptions options;  ///< TCP and wrist-sensor frames (no sensor: the last joint's frame)
+  JointVector home;      ///< optional preferred posture [rad] (motion::ArmKinematics::home)
+};
+
+/// Both arms of a cell from one URDF, in the common frame `base_link` (the frame the tray pose
+/// is given in; empty: the URDF's root link). Throws std::invalid_argument naming the arm and
+/// the link for everything UrdfModel::chain() rejects, a chain with more than kMaxArmJoints
+/// joints, moving joints between the cell's base and an arm's base_link, and a home posture of
+/// the wrong size or outside the limits.
+motion::CellKinematics cell_kinematics(const UrdfModel& model, const std::string& base_link,
+                                       const std::array<ArmSpec, 2>& arms);
+
+/// UrdfModel::from_file(path) and cell_kinematics() in one call; the cell is named after the
+/// URDF's <robot name>.
+motion::CellKinematics load_cell_kinematics(const std::string& path, const std::string& base_link,
+                                            const std::array<ArmSpec, 2>& arms);
 
 }  // namespace wrench_balancing::urdf
