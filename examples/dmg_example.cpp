@@ -45,7 +45,7 @@ int main() {
   planning::InHandWorkspace workspace;
   const planning::InHandPlan plan =
       planning::find_in_hand_paths(dmg, problem, planning::PlannerOptions{}, workspace);
-  if (plan.status != wrench_balancing::Status::kOk) {
+  if (!plan.ok()) {
     std::printf("no plan: %s\n", plan.message.c_str());
     return 1;
   }

@@ -19,7 +19,7 @@ int main() {
   const Vector3 f_com(0.0, 0.0, -0.2 * wrench_balancing::kStandardGravity);  // its weight [N]
 
   const model::WrenchModelResult before = model::evaluate(p1, p2, p_com, f_com);
-  if (before.status != Status::kOk) {
+  if (!before.ok()) {
     std::printf("model undefined: %s\n", wrench_balancing::to_string(before.status).data());
     return 1;
   }

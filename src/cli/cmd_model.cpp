@@ -35,7 +35,7 @@ void run_model(const ModelArguments& args) {
                      format_number(args.min_grasp_distance) +
                      " m: the grasp line p_r = p2 - p1 is undefined (eq. 3 divides by |p_r|^2)");
   }
-  if (result.status != Status::kOk) {
+  if (!result.ok()) {
     throw UsageError("the wrench model rejected the input: " +
                      std::string(to_string(result.status)));
   }

@@ -115,7 +115,7 @@ void run_optimize(const OptimizeArguments& args) {
   out["cost_terms"] = {
       {"force", r.terms.force}, {"torque", r.terms.torque}, {"distance", r.terms.distance}};
   const model::WrenchModelQuantities& q = r.wrench.quantities;
-  const bool defined = r.wrench.status == Status::kOk;
+  const bool defined = r.wrench.ok();
   out["wrench_model"] = std::string(to_string(r.wrench.status));
   out["r1_prime"] = defined ? Json(q.r1_prime) : Json(nullptr);
   out["r2_prime"] = defined ? Json(q.r2_prime) : Json(nullptr);

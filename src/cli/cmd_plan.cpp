@@ -332,7 +332,7 @@ void write_outputs(const PlanArguments& args, const scenario::Scenario& sc,
   const planning::InHandPlan& in_hand = planner.last_in_hand();
   if (!args.trajectory_csv.empty()) {
     std::string why;
-    if (in_hand.status != Status::kOk) {
+    if (!in_hand.ok()) {
       why = "no plan: " + in_hand.message;
     } else if (args.no_motion) {
       why = "--no-motion was given";
@@ -408,7 +408,7 @@ void run_plan(const PlanArguments& args) {
 
   Json out;
   out["status"] = std::string(to_string(in_hand.status));
-  if (in_hand.status != Status::kOk) out["message"] = in_hand.message;
+  if (!in_hand.ok()) out["message"] = in_hand.message;
   out["ordering"] =
       planner.config().in_hand.mode == planning::OrderingMode::kPaper ? "paper" : "load_aware";
   out["measure"] =
@@ -424,7 +424,7 @@ void run_plan(const PlanArguments& args) {
   out["targets"] = {{"source", target_source},
                     {"p1_star", point_json(problem.targets[0])},
                     {"p2_star", point_json(problem.targets[1])}};
-  if (in_hand.status == Status::kOk) {
+  if (in_hand.ok()) {
     out["order"] = Json::array({in_hand.order[0] == planning::Arm::kFirst ? 1 : 2,
                                 in_hand.order[1] == planning::Arm::kFirst ? 1 : 2});
     out["swapped_targets"] = in_hand.swapped_targets;

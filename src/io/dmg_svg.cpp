@@ -59,7 +59,7 @@ SvgDocument render_dmg_svg(const planning::Dmg& dmg,
     }
     svg.circle_px(n.p, 1.3, {"none", colour, 0.0, 0.9, ""});
   }
-  if (plan != nullptr && problem != nullptr && plan->status == Status::kOk) {
+  if (plan != nullptr && problem != nullptr && plan->ok()) {
     const char* arm_colour[2] = {"#1f3fff", "#e4002b"};
     for (std::size_t i = 0; i < 2; ++i) {
       const planning::ContactPath& path = plan->contact_paths[i];

@@ -64,7 +64,7 @@ void predict_loads(const InHandProblem& problem, const LoadLimits& limits, InHan
     const model::WrenchModelResult r =
         model::evaluate(Vector3(p[0].x(), p[0].y(), 0.0), Vector3(p[1].x(), p[1].y(), 0.0),
                         problem.p_com, problem.f_com);
-    if (r.status != Status::kOk) {
+    if (!r.ok()) {
       degenerate = true;
       return;
     }
@@ -154,7 +154,7 @@ bool locate_nodes(const Dmg& dmg, const InHandProblem& problem, double search, I
   // n1, n2: the current grasps' nodes.
   for (std::size_t i = 0; i < 2; ++i) {
     plan.starts[i] = locate_grasp(dmg, problem.start[i], search);
-    if (plan.starts[i].status != Status::kOk) {
+    if (!plan.starts[i].ok()) {
       std::ostringstream m;
       m << "arm " << i + 1 << " start grasp p = (" << problem.start[i].p.x() << ", "
         << problem.start[i].p.y() << ") m, theta = " << rad_to_deg(problem.start[i].theta)
@@ -170,7 +170,7 @@ bool locate_nodes(const Dmg& dmg, const InHandProblem& problem, double search, I
     for (std::size_t arm = 0; arm < 2; ++arm) {
       target_nodes[arm][t] = select_target(dmg, problem.targets[t], search, problem.forbidden[arm],
                                            problem.reach_angles[arm], problem.objects);
-      any = any || target_nodes[arm][t].status == Status::kOk;
+      any = any || target_nodes[arm][t].ok();
     }
     if (!any) {
       std::ostringstream m;
@@ -240,7 +240,7 @@ void first_legs(const Dmg& dmg, const InHandProblem& problem, const PlannerOptio
     ws.obstacles.add_gripper(dmg.gripper(), problem.start[m].p, problem.start[m].theta,
                              options.gripper_clearance);  // ADDGRIPPEROBSTACLE(m_start)
     for (std::size_t t = 0; t < 2; ++t) {
-      if (target_nodes[n][t].status != Status::kOk) {  // no node of this arm near the target
+      if (!target_nodes[n][t].ok()) {  // no node of this arm near the target
         first_leg[n][t] = DmgPath{};
         first_leg[n][t].status = Status::kNoPath;
         ws.evaluated[n][t].clear();
@@ -270,7 +270,7 @@ void second_leg(const Dmg& dmg, const InHandProblem& problem, const PlannerOptio
   const std::size_t target_n = c.swapped_targets ? 1 - n : n;  // index of n's target p*
   const std::size_t target_m = 1 - target_n;
   c.paths[n] = first_leg[n][target_n];
-  if (c.goals[n].status != Status::kOk || c.goals[m].status != Status::kOk) {
+  if (!c.goals[n].ok() || !c.goals[m].ok()) {
     c.paths[m] = first_leg[m][target_m];  // a leg without a goal node: the candidate has no path
     return;
   }
@@ -455,7 +455,7 @@ void report_failure(const InHandProblem& problem, InHandPlan& plan) {
       bool first = true;
       for (Arm a : c.order) {
         const auto i = static_cast<std::size_t>(arm_index(a));
-        if (!c.paths[i].ok() && c.goals[i].status != Status::kOk) {
+        if (!c.paths[i].ok() && !c.goals[i].ok()) {
           m << (first ? "" : ", ") << "arm " << i + 1 << ": no node it can reach near its target";
           first = false;
         } else if (!c.paths[i].ok()) {

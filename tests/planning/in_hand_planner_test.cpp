@@ -311,7 +311,7 @@ TEST(InHandPlanner, LoadAwareOrderingRejectsOverloadingSequences) {
     PlannerOptions paper;
     paper.mode = OrderingMode::kPaper;
     const InHandPlan p = find_in_hand_paths(dmg, pr, paper, ws);
-    if (p.status != Status::kOk) continue;
+    if (!p.ok()) continue;
     // Independent check of the predicted loads.
     for (const InHandCandidate& c : p.candidates) {
       if (!c.paths_valid) continue;

@@ -179,7 +179,7 @@ TEST_F(ReferenceEquivalence, Algorithm1SameStatusCostsSizesAndChoice) {
         const NodeGrasp& g = plan.candidates[k].goals[i];
         const auto& rg = ref.candidates[k].goals[i];
         obstructed = obstructed || g.status != rg.status ||
-                     (g.status == Status::kOk && (g.node != rg.node || g.theta != rg.theta));
+                     (g.ok() && (g.node != rg.node || g.theta != rg.theta));
       }
     }
     for (std::size_t k = 0; k < 4; ++k) {
@@ -253,7 +253,7 @@ TEST_F(ReferenceEquivalence, Algorithm1SameStatusCostsSizesAndChoice) {
     if (same_loads && same_torques) {
       EXPECT_EQ(plan.message, ref.message) << "trial " << trial;
     }
-    if (plan.status != Status::kOk) continue;
+    if (!plan.ok()) continue;
     ++ok;
     EXPECT_EQ(plan.order, ref.order);
     EXPECT_EQ(plan.swapped_targets, ref.swapped_targets);

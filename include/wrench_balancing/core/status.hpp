@@ -2,6 +2,18 @@
 /// @file
 /// The status values shared by the library's result structs (the "expected outcome" tier of
 /// error handling: no path, infeasible, not converged ... are values, not exceptions).
+///
+/// Every result struct answers `ok()` the same way: a member
+///
+///     [[nodiscard]] bool ok() const noexcept { return wrench_balancing::ok(status); }
+///
+/// next to its `status` field (a member function keeps the struct an aggregate, so brace and
+/// designated initialisation still work). For a struct with a finer enum (OptimizationStatus,
+/// ComUpdateStatus) ok() is `to_status(status) == Status::kOk`. Write `if (result.ok())`, not a
+/// comparison with Status::kOk. Errors of the other tiers are not values: bad arguments throw
+/// std::invalid_argument (core/assert.hpp), broken invariants assert, and resource failures
+/// (std::bad_alloc) propagate or become kInternalError, never kInvalidInput (docs/conventions.md,
+/// "Status and errors").
 
 #include <string_view>
 
@@ -23,6 +35,10 @@ enum class Status {
   kRejected,        ///< A measurement was rejected by a gate.
   kInternalError,   ///< A library or dependency failed unexpectedly.
 };
+
+/// True for Status::kOk only: the result holds valid data. The one definition every result
+/// struct's ok() uses.
+[[nodiscard]] constexpr bool ok(Status status) noexcept { return status == Status::kOk; }
 
 /// Stable lower-case name of a status, used in JSON output and messages.
 constexpr std::string_view to_string(Status status) noexcept {

@@ -117,6 +117,8 @@ constexpr std::string_view to_string(MeasurementModel m) noexcept {
 struct ComObservation {
   /// kAccepted when z and C are valid; kNonFinite or kLowNormalLoad otherwise.
   ComUpdateStatus status = ComUpdateStatus::kNonFinite;
+  /// True for kAccepted: to_status(status) == Status::kOk (core/status.hpp).
+  [[nodiscard]] bool ok() const noexcept { return wrench_balancing::ok(to_status(status)); }
   Vector3 f_com = Vector3::Zero();  ///< f1 + f2 [N]
   double r1_prime = 0.0;            ///< eq. (14): f2 . n / f_com . n
   double r2_prime = 0.0;            ///< eq. (14): f1 . n / f_com . n
@@ -207,7 +209,7 @@ inline MeasuredBalance measured_balance(
   const Vector2 s = normal.inverse() * (o.C.transpose() * o.z);  // closed-form 2 x 2 inverse
   b.p_com = Vector3(s.x(), s.y(), 0.0);
   const model::WrenchModelResult w = model::evaluate(m.p1, m.p2, b.p_com, o.f_com);
-  if (w.status != Status::kOk || !s.allFinite()) return b;
+  if (!w.ok() || !s.allFinite()) return b;
   b.tau_e = w.quantities.tau_e;
   b.f_e_lever = w.quantities.f_e;
   b.valid = true;
@@ -287,6 +289,8 @@ struct ComKalmanFilterOptions {
 /// What one update did.
 struct ComUpdateResult {
   ComUpdateStatus status = ComUpdateStatus::kNonFinite;
+  /// True for kAccepted: to_status(status) == Status::kOk (core/status.hpp).
+  [[nodiscard]] bool ok() const noexcept { return wrench_balancing::ok(to_status(status)); }
   Vector3 innovation = Vector3::Zero();  ///< y = z - C s before the update [N m]
   double nis = 0.0;                      ///< y^T S^-1 y, chi-square(3) under the model
   double mass = 0.0;                     ///< |f_com| / g of this measurement [kg]

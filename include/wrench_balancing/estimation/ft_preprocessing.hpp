@@ -61,6 +61,8 @@ struct RawWrenchSample {
 /// Every step of preprocess_wrench(); meaningful only when status == Status::kOk.
 struct PreprocessedWrench {
   Status status = Status::kInvalidInput;  ///< kOk or kInvalidInput (NaN/Inf input)
+  /// True when status is kOk: the data is valid (core/status.hpp).
+  [[nodiscard]] bool ok() const noexcept { return wrench_balancing::ok(status); }
   Wrench F_So_S_unbiased;  ///< step 1: reading (kLoadOnSensor) minus bias, at So in S
   Wrench F_So_S_load;      ///< step 2: minus the tool's weight: the tray's wrench, at So in S
   Vector3 p_SoG_S = Vector3::Zero();  ///< grasp point from So, in S [m]

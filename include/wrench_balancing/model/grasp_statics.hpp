@@ -44,6 +44,8 @@ struct GraspStatics {
   /// kOk; kInvalidInput (NaN/Inf input or a stiffness that is not positive); kDegenerate (the
   /// stiffness matrix is singular, e.g. both grasps at one point with k_r = 0).
   Status status = Status::kInvalidInput;
+  /// True when status is kOk: the data is valid (core/status.hpp).
+  [[nodiscard]] bool ok() const noexcept { return wrench_balancing::ok(status); }
   std::array<Wrench, 2> grasp_wrench{};    ///< (f_i, tau_i) the tray exerts on gripper i at p_i
   Vector3 displacement = Vector3::Zero();  ///< d: the tray's small translation [m]
   Vector3 rotation = Vector3::Zero();      ///< phi: the tray's small rotation [rad]

@@ -42,6 +42,8 @@ struct WrenchModelQuantities {
 struct WrenchModelResult {
   /// kOk; kInvalidInput (a NaN or Inf input); kDegenerate (||p_r|| < min_grasp_distance).
   Status status = Status::kInvalidInput;
+  /// True when status is kOk: the data is valid (core/status.hpp).
+  [[nodiscard]] bool ok() const noexcept { return wrench_balancing::ok(status); }
   WrenchModelQuantities quantities;
 };
 
@@ -100,7 +102,7 @@ inline bool is_balanced(const Vector3& p1, const Vector3& p2, const Vector3& p_c
                         const Vector3& f_com, const BalanceTolerance& tolerance = {},
                         const WrenchModelOptions& options = {}) noexcept {
   const WrenchModelResult r = evaluate(p1, p2, p_com, f_com, options);
-  return r.status == Status::kOk && is_balanced(r.quantities, tolerance);
+  return r.ok() && is_balanced(r.quantities, tolerance);
 }
 
 }  // namespace wrench_balancing::model

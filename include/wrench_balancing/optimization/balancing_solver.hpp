@@ -66,6 +66,8 @@ struct GraspPair {
 /// The answer of a solve.
 struct BalancingResult {
   OptimizationStatus status = OptimizationStatus::kSolverFailure;
+  /// True for converged / roundoff_limited: to_status(status) == Status::kOk (core/status.hpp).
+  [[nodiscard]] bool ok() const noexcept { return wrench_balancing::ok(to_status(status)); }
   Vector2 p1 = Vector2::Zero();        ///< grasp 1 in T [m], inside region1
   Vector2 p2 = Vector2::Zero();        ///< grasp 2 in T [m], inside region2
   double cost = 0.0;                   ///< eq. (10) (or eq. 8 + gamma c) at (p1, p2)

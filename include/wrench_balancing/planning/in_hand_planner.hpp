@@ -126,6 +126,8 @@ struct InHandPlan {
   /// kNoPath (every candidate misses a leg); kLimitViolation (load-aware: every candidate with
   /// both legs overloads an arm somewhere).
   Status status = Status::kNoPath;
+  /// True when status is kOk: the data is valid (core/status.hpp).
+  [[nodiscard]] bool ok() const noexcept { return wrench_balancing::ok(status); }
   std::string message;                                  ///< what failed, when status != kOk
   std::array<Arm, 2> order{Arm::kFirst, Arm::kSecond};  ///< path_1* / path_2* execution order
   std::array<DmgPath, 2> paths;                         ///< path_1*, path_2* (per arm)

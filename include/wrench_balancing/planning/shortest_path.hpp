@@ -84,7 +84,8 @@ struct DmgPath {
 
   /// The paper's path.SIZE: the number of nodes on the path.
   std::size_t size() const noexcept { return nodes.size(); }
-  bool ok() const noexcept { return status == Status::kOk; }
+  /// True when status is kOk: the data is valid (core/status.hpp).
+  [[nodiscard]] bool ok() const noexcept { return wrench_balancing::ok(status); }
 };
 
 /// Per-query buffers of Dijkstra. Sized for one graph by resize() (done by the first query).

@@ -27,6 +27,8 @@ struct NodeGrasp {
   /// kOk; kInvalidInput (NaN/Inf input); kInfeasible (no node near p allows the angle / p is not
   /// graspable within the search distance).
   Status status = Status::kInfeasible;
+  /// True when status is kOk: the data is valid (core/status.hpp).
+  [[nodiscard]] bool ok() const noexcept { return wrench_balancing::ok(status); }
   std::uint32_t node = 0;  ///< the node id
   double theta = 0.0;      ///< the grasp angle [rad] (in A_node)
   double clearance = 0.0;  ///< distance from the palm to the tray outline at theta [m]
