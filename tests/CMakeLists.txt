@@ -65,6 +65,9 @@ endfunction()
 wrench_balancing_add_tests(architecture AREAS architecture LIBRARIES wrench_balancing::core)
 wrench_balancing_add_tests(math AREAS core model estimation optimization
                            LIBRARIES wrench_balancing::wrench_balancing)
+# The optimiser's NLopt outcome mapping is private (src/optimization/nlopt_outcome.hpp).
+target_include_directories(math_test PRIVATE "${PROJECT_SOURCE_DIR}/src")
+target_link_libraries(math_test PRIVATE ${WRENCH_BALANCING_NLOPT_TARGET})
 wrench_balancing_add_tests(planning AREAS planning LIBRARIES wrench_balancing::wrench_balancing)
 wrench_balancing_add_tests(motion AREAS motion LIBRARIES wrench_balancing::wrench_balancing)
 wrench_balancing_add_tests(pipeline AREAS pipeline LIBRARIES wrench_balancing::sim)

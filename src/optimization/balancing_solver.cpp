@@ -1,5 +1,6 @@
 // Problem 1 (eq. 10) through NLopt's LD_SLSQP, with our own feasibility check, a deterministic
-// multi-start and a dense-search certification. NLopt stays inside this file.
+// multi-start and a dense-search certification. NLopt stays inside this file and the private
+// nlopt_outcome.hpp (its exceptions -> OptimizationStatus).
 
 #include <wrench_balancing/optimization/balancing_solver.hpp>
 
@@ -15,6 +16,8 @@
 #include <string>
 
 #include <nlopt.hpp>
+
+#include "nlopt_outcome.hpp"
 
 namespace wrench_balancing::optimization {
 
@@ -223,8 +226,8 @@ LocalOutcome run_slsqp(const BalancingCost& cost, const Scaling& scaling, const 
 
   const Vector2 x1 = scaling.to_x(start.p1), x2 = scaling.to_x(start.p2);
   std::vector<double> x{x1.x(), x1.y(), x2.x(), x2.y()};
-  OptimizationStatus status = OptimizationStatus::kSolverFailure;
-  try {
+  // NLopt's exceptions become statuses in one place (nlopt_outcome.hpp); ours propagate.
+  OptimizationStatus status = detail::run_nlopt([&] {
     nlopt::opt opt(nlopt::LD_SLSQP, 4);
     const auto [lo1, hi1] = piece1.polygon.bounding_box();
     const auto [lo2, hi2] = piece2.polygon.bounding_box();
@@ -239,24 +242,8 @@ LocalOutcome run_slsqp(const BalancingCost& cost, const Scaling& scaling, const 
     opt.set_ftol_rel(options.ftol_rel);
     opt.set_maxeval(options.max_evaluations);
     double f = 0.0;
-    const nlopt::result r = opt.optimize(x, f);
-    switch (r) {
-      case nlopt::MAXEVAL_REACHED:
-      case nlopt::MAXTIME_REACHED:
-        status = OptimizationStatus::kMaxEvaluations;
-        break;
-      default:
-        status = r > 0 ? OptimizationStatus::kConverged : OptimizationStatus::kSolverFailure;
-    }
-  } catch (const nlopt::roundoff_limited&) {
-    status = OptimizationStatus::kRoundoffLimited;
-  } catch (const nlopt::forced_stop&) {
-    status = OptimizationStatus::kStopped;
-  } catch (const std::bad_alloc&) {
-    status = OptimizationStatus::kSolverFailure;
-  } catch (const std::exception&) {  // std::runtime_error, std::invalid_argument from NLopt
-    status = OptimizationStatus::kSolverFailure;
-  }
+    return opt.optimize(x, f);
+  });
   // Our own feasibility check of where SLSQP ended (NLopt 2.7.1 can report success outside).
   const Vector2 end1 = scaling.to_p(x.data()), end2 = scaling.to_p(x.data() + 2);
   const bool end_feasible =

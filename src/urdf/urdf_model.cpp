@@ -79,7 +79,11 @@ ParseResult parse_with_urdfdom(const std::string& xml) {
   ParseResult result;
   try {
     result.model = ::urdf::parseURDF(xml);
-  } catch (const std::exception& e) {  // urdfdom throws on a few malformed attributes
+  } catch (const std::runtime_error& e) {
+    // urdfdom 3.0 reports a few malformed attributes and trees by throwing rather than returning
+    // null: urdf::ParseError and std::runtime_error (strToDouble, the version attribute), both
+    // std::runtime_error. Bad input, reported as a parse error. Anything else (std::bad_alloc, a
+    // logic error) is not about the file and propagates.
     result.model.reset();
     capture.log(e.what(), console_bridge::CONSOLE_BRIDGE_LOG_ERROR, __FILE__, __LINE__);
   }

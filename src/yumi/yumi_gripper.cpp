@@ -7,7 +7,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <mutex>
+#include <new>
 #include <optional>
+#include <string>
+#include <system_error>
 #include <thread>
 
 #include <wrench_balancing/core/assert.hpp>
@@ -125,8 +128,14 @@ struct YumiGripper::Impl {
       std::string failure;
       try {
         failure = execute(r, width_m);
-      } catch (const std::exception& e) {
-        failure = e.what();
+      } catch (const std::bad_alloc&) {
+        // RWS outcomes are values (RwsResult); what can still throw on this thread is a resource
+        // failure of the PC. It fails this request as an internal error (mode kFault) rather than
+        // terminating the process while the arms are streaming; it is not a device answer. Any
+        // other exception is a bug and is left to terminate.
+        failure = "internal error: out of memory while carrying out the request";
+      } catch (const std::system_error& e) {  // a mutex or the clock failed (resource, not bug)
+        failure = std::string("internal error: ") + e.what();
       }
       lock.lock();
       executing = false;
