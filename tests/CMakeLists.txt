@@ -81,6 +81,8 @@ if(TARGET wrench_balancing_cli)
   target_compile_definitions(cli_test PRIVATE
     WRENCH_BALANCING_CLI_PATH="$<TARGET_FILE:wrench_balancing_cli>")
   add_dependencies(cli_test wrench_balancing_cli)
+  # exit_code_test.cpp checks the tool's exception -> exit code mapping (src/cli/exit_code.hpp).
+  target_include_directories(cli_test PRIVATE "${PROJECT_SOURCE_DIR}/src")
 endif()
 
 # Optional components and the packaging test keep their own CMakeLists.txt.

@@ -13,6 +13,7 @@
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include <wrench_balancing/scenario/scenario.hpp>
@@ -86,10 +87,16 @@ void run_simulate(const SimulateArguments& args) {
     std::cout << scenario::demo_scenario_text();
     return;
   }
-  scenario::Scenario s =
-      args.scenario_path.empty()
-          ? scenario::load_scenario_string(scenario::demo_scenario_text(), "<default demo>")
-          : scenario::load_scenario_file(args.scenario_path);
+  scenario::Scenario s;
+  if (args.scenario_path.empty()) {
+    s = scenario::load_scenario_string(scenario::demo_scenario_text(), "<default demo>");
+  } else {
+    try {
+      s = scenario::load_scenario_file(args.scenario_path);
+    } catch (const std::runtime_error& e) {  // cannot open the file (a ScenarioError passes)
+      throw UsageError(e.what());
+    }
+  }
   if (args.seed_set) s.simulation.seed = args.seed;
   const bool on_loopback = args.backend == kLoopbackBackend;
   const std::optional<sim::Backend> backend = on_loopback

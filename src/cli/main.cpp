@@ -1,6 +1,7 @@
 // wrench_balancing: the command-line front end of the library. Each subcommand lives in its own
 // cmd_<name>.cpp and registers itself; this file only parses and maps errors to exit codes:
-//   0 success, 1 internal failure, 2 bad input (message on stderr names what is wrong).
+//   0 success, 1 internal failure (a bug: the message says how to report it), 2 bad input
+// (the message on stderr names what is wrong); the mapping is exit_code.hpp.
 
 #include <exception>
 #include <iostream>
@@ -10,6 +11,7 @@
 #include <wrench_balancing/core/version.hpp>
 
 #include "command_registry.hpp"
+#include "exit_code.hpp"
 
 int main(int argc, char** argv) {
   using wrench_balancing::cli::command_registry;
@@ -33,18 +35,12 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::cerr << "error: " << e.what() << "\n(run with --help for usage)\n";
-    return 2;
-  } catch (const wrench_balancing::cli::UsageError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "internal error (a bug in wrench_balancing, not in your input; please report "
-                 "it with the command line): "
-              << e.what() << "\n";
-    return 1;
+    return wrench_balancing::cli::kExitBadInput;
+  } catch (...) {  // every other exception is classified, by type, in one place (exit_code.hpp)
+    const wrench_balancing::cli::ErrorReport report =
+        wrench_balancing::cli::report_exception(std::current_exception());
+    std::cerr << report.message;
+    return report.exit_code;
   }
-  return 0;
+  return wrench_balancing::cli::kExitSuccess;
 }
