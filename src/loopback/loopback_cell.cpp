@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include <wrench_balancing/core/assert.hpp>
 #include <wrench_balancing/sim/run_configuration.hpp>
@@ -23,6 +24,11 @@ void LoopbackCellOptions::validate() const {
   check(gripper_poll_interval, "gripper_poll_interval");
   check(sensor_missing_after, "sensor_missing_after");
   check(stale_data_age, "stale_data_age");
+  if (sensor_missing_after < stale_data_age) {
+    throw_invalid_argument(kWhere, "sensor_missing_after", sensor_missing_after,
+                           "must be at least stale_data_age = " + std::to_string(stale_data_age) +
+                               " (a sample read as missing stops a move at once) [s]");
+  }
 }
 
 namespace {

@@ -158,37 +158,51 @@ struct EgmArm::Impl {
   }
 };
 
-EgmArm::EgmArm(EgmArmConfig config) : impl_(std::make_unique<Impl>(std::move(config))) {
-  const EgmArmConfig& c = impl_->config;
+void EgmArmConfig::validate(const std::string& where) const {
+  if (side != motion::YumiSide::kRight && side != motion::YumiSide::kLeft) {
+    throw_invalid_argument(where, "side", static_cast<int>(side), "must be kRight or kLeft");
+  }
+  sockaddr_in address{};
+  if (!detail::make_address(bind_address, port, address)) {
+    throw_invalid_argument(where, "bind_address", bind_address, "is not an IPv4 address");
+  }
   auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
-  if (!positive(c.watchdog_timeout)) {
-    throw_invalid_argument("EgmArmConfig", "watchdog_timeout", c.watchdog_timeout,
+  if (!positive(watchdog_timeout)) {
+    throw_invalid_argument(where, "watchdog_timeout", watchdog_timeout,
                            "must be positive and finite [s]");
   }
-  if (!positive(c.max_step)) {
-    throw_invalid_argument("EgmArmConfig", "max_step", c.max_step,
-                           "must be positive and finite [rad]");
+  if (!positive(max_step)) {
+    throw_invalid_argument(where, "max_step", max_step, "must be positive and finite [rad]");
   }
-  if (!(c.limit_margin >= 0.0) || !std::isfinite(c.limit_margin)) {
-    throw_invalid_argument("EgmArmConfig", "limit_margin", c.limit_margin,
+  if (!(limit_margin >= 0.0) || !std::isfinite(limit_margin)) {
+    throw_invalid_argument(where, "limit_margin", limit_margin,
                            "must be non-negative and finite [rad]");
   }
-  if (!(c.activation_timeout >= 0.0) || !std::isfinite(c.activation_timeout)) {
-    throw_invalid_argument("EgmArmConfig", "activation_timeout", c.activation_timeout,
+  if (!(activation_timeout >= 0.0) || !std::isfinite(activation_timeout)) {
+    throw_invalid_argument(where, "activation_timeout", activation_timeout,
                            "must be non-negative and finite [s]");
   }
-  if (!positive(c.feedback_timeout)) {
-    throw_invalid_argument("EgmArmConfig", "feedback_timeout", c.feedback_timeout,
+  if (!positive(feedback_timeout)) {
+    throw_invalid_argument(where, "feedback_timeout", feedback_timeout,
                            "must be positive and finite [s]");
   }
+  // `model` has no validate() of its own; the YumiModel it builds checks what it uses.
+  const motion::YumiModel yumi(model);
+  const auto& chain = yumi.chain(side);
+  if (((chain.lower_limits().array() + limit_margin) >
+       (chain.upper_limits().array() - limit_margin))
+          .any()) {
+    throw_invalid_argument(where, "limit_margin", limit_margin, "leaves an empty joint range");
+  }
+}
+
+EgmArm::EgmArm(EgmArmConfig config) : impl_(std::make_unique<Impl>(std::move(config))) {
+  const EgmArmConfig& c = impl_->config;
+  c.validate();
   const motion::YumiModel model(c.model);
   const auto& chain = model.chain(c.side);
   impl_->lower = chain.lower_limits().array() + c.limit_margin;
   impl_->upper = chain.upper_limits().array() - c.limit_margin;
-  if ((impl_->lower.array() > impl_->upper.array()).any()) {
-    throw_invalid_argument("EgmArmConfig", "limit_margin", c.limit_margin,
-                           "leaves an empty joint range");
-  }
 }
 
 EgmArm::~EgmArm() {

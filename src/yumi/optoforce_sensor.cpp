@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <mutex>
+#include <string>
 #include <thread>
 
 #include <wrench_balancing/core/assert.hpp>
@@ -165,40 +166,56 @@ struct OptoForceSensor::Impl {
   }
 };
 
+void OptoForceConfig::validate(const std::string& where) const {
+  sockaddr_in address{};
+  if (!detail::make_address(sensor_address, sensor_port, address)) {
+    throw_invalid_argument(where, "sensor_address", sensor_address, "is not an IPv4 address");
+  }
+  if (sensor_port == 0) {
+    throw_invalid_argument(where, "sensor_port", sensor_port, "must be in 1..65535");
+  }
+  if (!detail::make_address(bind_address, 0, address)) {
+    throw_invalid_argument(where, "bind_address", bind_address, "is not an IPv4 address");
+  }
+  auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  if (!positive(counts_per_newton)) {
+    throw_invalid_argument(where, "counts_per_newton", counts_per_newton,
+                           "must be positive and finite");
+  }
+  if (!positive(counts_per_newton_metre)) {
+    throw_invalid_argument(where, "counts_per_newton_metre", counts_per_newton_metre,
+                           "must be positive and finite");
+  }
+  if (filter < -1 || filter > 6) {
+    throw_invalid_argument(where, "filter", filter, "must be -1 (leave) or 0..6");
+  }
+  if (rate_ms < 0 || rate_ms > 10000) {
+    throw_invalid_argument(where, "rate_ms", rate_ms, "must be in [0, 10000] (0: leave) [ms]");
+  }
+  if (!positive(start_resend_interval)) {
+    throw_invalid_argument(where, "start_resend_interval", start_resend_interval,
+                           "must be positive and finite [s]");
+  }
+  if (!positive(missing_after)) {
+    throw_invalid_argument(where, "missing_after", missing_after,
+                           "must be positive and finite [s]");
+  }
+  if (rate_ms > 0 && missing_after < 1e-3 * rate_ms) {
+    throw_invalid_argument(where, "missing_after", missing_after,
+                           "is shorter than one record period (rate_ms = " +
+                               std::to_string(rate_ms) + " ms): every read would be missing [s]");
+  }
+  if (!(activation_timeout >= 0.0) || !std::isfinite(activation_timeout)) {
+    throw_invalid_argument(where, "activation_timeout", activation_timeout,
+                           "must be non-negative and finite [s]");
+  }
+}
+
 OptoForceSensor::OptoForceSensor(OptoForceConfig config)
     : impl_(std::make_unique<Impl>(std::move(config))) {
   const OptoForceConfig& c = impl_->config;
-  auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
-  if (!positive(c.counts_per_newton)) {
-    throw_invalid_argument("OptoForceConfig", "counts_per_newton", c.counts_per_newton,
-                           "must be positive and finite");
-  }
-  if (!positive(c.counts_per_newton_metre)) {
-    throw_invalid_argument("OptoForceConfig", "counts_per_newton_metre", c.counts_per_newton_metre,
-                           "must be positive and finite");
-  }
-  if (c.filter < -1 || c.filter > 6) {
-    throw_invalid_argument("OptoForceConfig", "filter", c.filter, "must be -1 (leave) or 0..6");
-  }
-  if (c.rate_ms < 0) {
-    throw_invalid_argument("OptoForceConfig", "rate_ms", c.rate_ms, "must be >= 0");
-  }
-  if (!positive(c.start_resend_interval)) {
-    throw_invalid_argument("OptoForceConfig", "start_resend_interval", c.start_resend_interval,
-                           "must be positive and finite [s]");
-  }
-  if (!positive(c.missing_after)) {
-    throw_invalid_argument("OptoForceConfig", "missing_after", c.missing_after,
-                           "must be positive and finite [s]");
-  }
-  if (!(c.activation_timeout >= 0.0) || !std::isfinite(c.activation_timeout)) {
-    throw_invalid_argument("OptoForceConfig", "activation_timeout", c.activation_timeout,
-                           "must be non-negative and finite [s]");
-  }
-  if (!detail::make_address(c.sensor_address, c.sensor_port, impl_->sensor)) {
-    throw_invalid_argument("OptoForceConfig", "sensor_address", c.sensor_address,
-                           "is not an IPv4 address");
-  }
+  c.validate();
+  detail::make_address(c.sensor_address, c.sensor_port, impl_->sensor);  // valid: checked above
 }
 
 OptoForceSensor::~OptoForceSensor() {

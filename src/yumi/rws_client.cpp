@@ -125,20 +125,25 @@ struct RwsClient::Impl {
   }
 };
 
+void RwsConfig::validate(const std::string& where) const {
+  if (host.empty()) throw_invalid_argument(where, "host", "\"\"", "must not be empty");
+  if (port == 0) throw_invalid_argument(where, "port", port, "must be in 1..65535");
+  if (!(connect_timeout > 0.0) || !std::isfinite(connect_timeout)) {
+    throw_invalid_argument(where, "connect_timeout", connect_timeout,
+                           "must be positive and finite [s]");
+  }
+  if (!(request_timeout > 0.0) || !std::isfinite(request_timeout)) {
+    throw_invalid_argument(where, "request_timeout", request_timeout,
+                           "must be positive and finite [s]");
+  }
+  if (pulse_retries < 1 || pulse_retries > 100) {
+    throw_invalid_argument(where, "pulse_retries", pulse_retries, "must be in [1, 100]");
+  }
+}
+
 RwsClient::RwsClient(RwsConfig config) : impl_(std::make_unique<Impl>(std::move(config))) {
   const RwsConfig& c = impl_->config;
-  if (c.host.empty()) throw_invalid_argument("RwsConfig", "host", "\"\"", "must not be empty");
-  if (!(c.connect_timeout > 0.0) || !std::isfinite(c.connect_timeout)) {
-    throw_invalid_argument("RwsConfig", "connect_timeout", c.connect_timeout,
-                           "must be positive and finite [s]");
-  }
-  if (!(c.request_timeout > 0.0) || !std::isfinite(c.request_timeout)) {
-    throw_invalid_argument("RwsConfig", "request_timeout", c.request_timeout,
-                           "must be positive and finite [s]");
-  }
-  if (c.pulse_retries < 1) {
-    throw_invalid_argument("RwsConfig", "pulse_retries", c.pulse_retries, "must be >= 1");
-  }
+  c.validate();
   global_init();
   CURL* curl = curl_easy_init();
   impl_->curl = curl;

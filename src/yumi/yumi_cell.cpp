@@ -1,5 +1,8 @@
 #include <wrench_balancing/yumi/yumi_cell.hpp>
 
+#include <string>
+#include <utility>
+
 #include <wrench_balancing/core/assert.hpp>
 
 namespace wrench_balancing::yumi {
@@ -40,9 +43,46 @@ void YumiCellConfig::set_rws(const RwsConfig& rws_config) {
   for (auto& g : grippers) g.rws = rws_config;
 }
 
+void YumiCellConfig::validate() const {
+  const std::string where = "YumiCellConfig";
+  rws.validate(where + ".rws");
+  for (std::size_t i = 0; i < 2; ++i) {
+    const std::string index = "[" + std::to_string(i) + "]";
+    arms[i].validate(where + ".arms" + index);
+    grippers[i].validate(where + ".grippers" + index);
+    sensors[i].validate(where + ".sensors" + index);
+  }
+  if (arms[0].side == arms[1].side) {
+    throw_invalid_argument(where, "arms[1].side", static_cast<int>(arms[1].side),
+                           "must differ from arms[0].side (one right arm, one left arm)");
+  }
+  if (arms[0].port != 0 && arms[0].port == arms[1].port) {
+    throw_invalid_argument(where, "arms[1].port", arms[1].port,
+                           "must differ from arms[0].port (each EGM channel has its own port)");
+  }
+  for (const auto& [field, signals] : {std::pair{"egm_start_signals", &egm_start_signals},
+                                       std::pair{"egm_stop_signals", &egm_stop_signals}}) {
+    for (std::size_t k = 0; k < signals->size(); ++k) {
+      if ((*signals)[k].empty()) {
+        throw_invalid_argument(where, std::string(field) + "[" + std::to_string(k) + "]", "\"\"",
+                               "must be a signal name");
+      }
+    }
+  }
+}
+
+namespace {
+
+YumiCellConfig validated(YumiCellConfig c) {
+  c.validate();
+  return c;
+}
+
+}  // namespace
+
 struct YumiCell::Impl {
   explicit Impl(YumiCellConfig c)
-      : config(std::move(c)),
+      : config(validated(std::move(c))),
         rws(config.rws),
         arms{std::make_unique<EgmArm>(config.arms[0]), std::make_unique<EgmArm>(config.arms[1])},
         grippers{std::make_unique<YumiGripper>(config.grippers[0]),

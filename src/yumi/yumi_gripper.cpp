@@ -160,29 +160,40 @@ struct YumiGripper::Impl {
   }
 };
 
+void YumiGripperConfig::validate(const std::string& where) const {
+  rws.validate(where + ".rws");
+  auto require_name = [&where](const std::string& value, const char* field) {
+    if (value.empty()) throw_invalid_argument(where, field, "\"\"", "must be set");
+  };
+  require_name(task, "task");
+  require_name(module, "module");
+  require_name(force_symbol, "force_symbol");
+  require_name(grip_signal, "grip_signal");
+  require_name(slide_signal, "slide_signal");
+  if (!(min_force >= 0.0) || !std::isfinite(min_force)) {
+    throw_invalid_argument(where, "min_force", min_force, "must be finite and >= 0 [N]");
+  }
+  if (!(max_force >= min_force) || !std::isfinite(max_force)) {
+    throw_invalid_argument(where, "max_force", max_force,
+                           "must be finite and >= min_force = " + format_force(min_force) + " [N]");
+  }
+  auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  if (!positive(completion_timeout)) {
+    throw_invalid_argument(where, "completion_timeout", completion_timeout,
+                           "must be positive and finite [s]");
+  }
+  if (!positive(poll_interval)) {
+    throw_invalid_argument(where, "poll_interval", poll_interval,
+                           "must be positive and finite [s]");
+  }
+  if (!(settle_time >= 0.0) || !std::isfinite(settle_time)) {
+    throw_invalid_argument(where, "settle_time", settle_time, "must be finite and >= 0 [s]");
+  }
+}
+
 YumiGripper::YumiGripper(YumiGripperConfig config)
     : impl_(std::make_unique<Impl>(std::move(config))) {
-  const YumiGripperConfig& c = impl_->config;
-  auto require_name = [](const std::string& value, const char* field) {
-    if (value.empty()) throw_invalid_argument("YumiGripperConfig", field, "\"\"", "must be set");
-  };
-  require_name(c.task, "task");
-  require_name(c.module, "module");
-  require_name(c.force_symbol, "force_symbol");
-  require_name(c.grip_signal, "grip_signal");
-  require_name(c.slide_signal, "slide_signal");
-  if (!std::isfinite(c.min_force) || !std::isfinite(c.max_force) || c.min_force < 0.0 ||
-      c.max_force < c.min_force) {
-    throw_invalid_argument("YumiGripperConfig", "min_force/max_force",
-                           format_force(c.min_force) + "/" + format_force(c.max_force),
-                           "must satisfy 0 <= min_force <= max_force");
-  }
-  if (!(c.completion_timeout > 0.0) || !(c.poll_interval > 0.0) || !(c.settle_time >= 0.0)) {
-    throw_invalid_argument("YumiGripperConfig", "completion_timeout/poll_interval/settle_time",
-                           format_force(c.completion_timeout) + "/" +
-                               format_force(c.poll_interval) + "/" + format_force(c.settle_time),
-                           "must be positive (settle_time >= 0) [s]");
-  }
+  impl_->config.validate();
 }
 
 YumiGripper::~YumiGripper() {

@@ -45,8 +45,8 @@ struct LoopbackCellOptions {
   /// stale_wrench at a load average of 4.6 with the default).
   double stale_data_age = 0.15;
 
-  /// Throws std::invalid_argument naming the field (all positive and finite), and checks
-  /// `controller`.
+  /// Throws std::invalid_argument naming the field (all positive and finite,
+  /// sensor_missing_after at least stale_data_age), and checks `controller`.
   void validate() const;
 };
 

@@ -43,6 +43,12 @@ struct EgmArmConfig {
   double feedback_timeout = 0.1;
   /// Kinematic model options (only the joint limits are used).
   motion::YumiModelOptions model;
+
+  /// Throws std::invalid_argument naming the field: side not kRight or kLeft, bind_address not
+  /// an IPv4 address, watchdog_timeout, max_step or feedback_timeout not positive and finite,
+  /// limit_margin or activation_timeout negative or not finite, limit_margin so large that a
+  /// joint of `side` (in the model's limits) has no range left. EgmArm calls it on construction.
+  void validate(const std::string& where = "EgmArmConfig") const;
 };
 
 /// Counters and the latest robot-side state of one EGM channel.
@@ -72,7 +78,7 @@ struct EgmArmStatus {
 /// EgmRobot; read()/write()/hold() are real-time calls. The destructor stops the thread.
 class EgmArm final : public robot::Arm {
  public:
-  /// Throws std::invalid_argument for a bad field (negative timeout, max_step <= 0, ...).
+  /// Throws std::invalid_argument for a bad field (EgmArmConfig::validate()).
   explicit EgmArm(EgmArmConfig config);
   ~EgmArm() override;
   EgmArm(const EgmArm&) = delete;

@@ -74,6 +74,13 @@ struct OptoForceConfig {
   double missing_after = 0.020;
   double start_resend_interval = 0.05;  ///< resend "start" after this long without records [s]
   double activation_timeout = 1.0;      ///< activate() fails without a record by then [s]
+
+  /// Throws std::invalid_argument naming the field: sensor_address or bind_address not an IPv4
+  /// address, sensor_port 0, a scale not positive and finite, filter outside -1..6, rate_ms
+  /// outside [0, 10000], start_resend_interval or missing_after not positive and finite,
+  /// missing_after shorter than one record period (rate_ms > 0), activation_timeout negative or
+  /// not finite. OptoForceSensor calls it on construction.
+  void validate(const std::string& where = "OptoForceConfig") const;
 };
 
 /// Counters of one sensor stream.
@@ -91,7 +98,7 @@ struct OptoForceStatus {
 /// The sensor (robot::WrenchSensor). The wrench is in the sensor's own frame S, at its origin.
 class OptoForceSensor final : public robot::WrenchSensor {
  public:
-  /// Throws std::invalid_argument for a bad field (non-positive scale, filter > 6, ...).
+  /// Throws std::invalid_argument for a bad field (OptoForceConfig::validate()).
   explicit OptoForceSensor(OptoForceConfig config);
   ~OptoForceSensor() override;
   OptoForceSensor(const OptoForceSensor&) = delete;

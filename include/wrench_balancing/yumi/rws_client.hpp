@@ -21,6 +21,11 @@ struct RwsConfig {
   double connect_timeout = 1.0;       ///< [s]
   double request_timeout = 2.0;       ///< whole request [s]
   int pulse_retries = 3;              ///< attempts per step of pulse_signal() (write or read-back)
+
+  /// Throws std::invalid_argument naming the field ("<where>: <field> = <value>: <problem>"):
+  /// host empty, port 0, a timeout not positive and finite, pulse_retries outside [1, 100].
+  /// RwsClient calls it on construction.
+  void validate(const std::string& where = "RwsConfig") const;
 };
 
 /// Outcome of one RWS operation.
@@ -39,7 +44,7 @@ struct RwsResult {
 /// A Robot Web Services 1.0 session.
 class RwsClient {
  public:
-  /// Throws std::invalid_argument for an empty host or non-positive timeouts.
+  /// Throws std::invalid_argument for a bad field (RwsConfig::validate()).
   explicit RwsClient(RwsConfig config);
   ~RwsClient();
   RwsClient(const RwsClient&) = delete;

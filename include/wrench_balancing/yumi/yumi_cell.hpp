@@ -48,6 +48,13 @@ struct YumiCellConfig {
   static YumiCellConfig defaults() { return YumiCellConfig(); }
   /// Copies `rws` into the session and both grippers.
   void set_rws(const RwsConfig& rws_config);
+
+  /// Throws std::invalid_argument naming the field: each component's own validate() (as
+  /// "YumiCellConfig.arms[1]: watchdog_timeout = ...", ".rws", ".grippers[i]", ".sensors[i]"),
+  /// an empty name in egm_start_signals / egm_stop_signals, both arms on the same side, both
+  /// arms on the same non-zero local port. YumiCell calls it on construction, before it builds
+  /// a component.
+  void validate() const;
 };
 
 /// Result of a cell-level step.
@@ -59,7 +66,7 @@ struct CellResult {
 /// Owns the components of the real cell.
 class YumiCell {
  public:
-  /// Throws std::invalid_argument for a bad configuration field (from the components).
+  /// Throws std::invalid_argument for a bad configuration field (YumiCellConfig::validate()).
   explicit YumiCell(YumiCellConfig config);
   ~YumiCell();
   YumiCell(const YumiCell&) = delete;

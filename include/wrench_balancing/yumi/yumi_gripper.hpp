@@ -36,6 +36,13 @@ struct YumiGripperConfig {
   double completion_timeout = 3.0;  ///< wait for done_signal at most this long [s]
   double poll_interval = 0.02;      ///< between done_signal reads [s]
   double settle_time = 0.3;         ///< wait after the pulse when done_signal is "" [s]
+
+  /// Throws std::invalid_argument naming the field: `rws` (RwsConfig::validate(), as
+  /// "<where>.rws"), an empty task, module, force_symbol, grip_signal or slide_signal, forces
+  /// not finite or not 0 <= min_force <= max_force, completion_timeout or poll_interval not
+  /// positive and finite, settle_time negative or not finite. YumiGripper calls it on
+  /// construction.
+  void validate(const std::string& where = "YumiGripperConfig") const;
 };
 
 /// Worker-side counters.
@@ -50,7 +57,7 @@ struct YumiGripperStatus {
 /// A SmartGripper (robot::Gripper) commanded over RWS.
 class YumiGripper final : public robot::Gripper {
  public:
-  /// Throws std::invalid_argument for a bad field (empty signal name, force range, ...).
+  /// Throws std::invalid_argument for a bad field (YumiGripperConfig::validate()).
   explicit YumiGripper(YumiGripperConfig config);
   ~YumiGripper() override;
   YumiGripper(const YumiGripper&) = delete;
