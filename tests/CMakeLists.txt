@@ -65,6 +65,9 @@ endfunction()
 wrench_balancing_add_tests(architecture AREAS architecture LIBRARIES wrench_balancing::core)
 wrench_balancing_add_tests(math AREAS core model estimation optimization
                            LIBRARIES wrench_balancing::wrench_balancing)
+# The optimiser's NLopt outcome mapping is private (src/optimization/nlopt_outcome.hpp).
+target_include_directories(math_test PRIVATE "${PROJECT_SOURCE_DIR}/src")
+target_link_libraries(math_test PRIVATE ${WRENCH_BALANCING_NLOPT_TARGET})
 wrench_balancing_add_tests(planning AREAS planning LIBRARIES wrench_balancing::wrench_balancing)
 wrench_balancing_add_tests(motion AREAS motion LIBRARIES wrench_balancing::wrench_balancing)
 wrench_balancing_add_tests(pipeline AREAS pipeline LIBRARIES wrench_balancing::sim)
@@ -78,6 +81,8 @@ if(TARGET wrench_balancing_cli)
   target_compile_definitions(cli_test PRIVATE
     WRENCH_BALANCING_CLI_PATH="$<TARGET_FILE:wrench_balancing_cli>")
   add_dependencies(cli_test wrench_balancing_cli)
+  # exit_code_test.cpp checks the tool's exception -> exit code mapping (src/cli/exit_code.hpp).
+  target_include_directories(cli_test PRIVATE "${PROJECT_SOURCE_DIR}/src")
 endif()
 
 # Optional components and the packaging test keep their own CMakeLists.txt.
