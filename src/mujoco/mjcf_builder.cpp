@@ -72,6 +72,12 @@ std::string tool_body(int arm) { return numbered("gripper_", arm + 1); }
 std::string finger_body(int arm) { return numbered("upper_finger_", arm + 1); }
 std::string lower_pad_geom(int arm) { return numbered("lower_pad_", arm + 1); }
 std::string upper_pad_geom(int arm) { return numbered("upper_pad_", arm + 1); }
+std::string lower_pad_point_geom(int arm, int corner) {
+  return numbered("lower_pad_", arm + 1) + "_point_" + std::to_string(corner);
+}
+std::string upper_pad_point_geom(int arm, int corner) {
+  return numbered("upper_pad_", arm + 1) + "_point_" + std::to_string(corner);
+}
 std::string finger_geom(int arm) { return numbered("upper_finger_body_", arm + 1); }
 std::string finger_joint(int arm) { return numbered("upper_finger_slide_", arm + 1); }
 std::string mount_joint(int arm) { return numbered("compliant_mount_", arm + 1); }
@@ -143,7 +149,7 @@ std::string build(const backend::SimCellConfig& config, const MujocoOptions& opt
   } else {
     xml << "      <geom name=\"" << kTrayGeom << "\" type=\"mesh\" mesh=\"tray_outline\"";
   }
-  xml << " contype=\"" << kPadGroup << "\" conaffinity=\"" << kPadGroup << "\"/>\n";
+  xml << " contype=\"" << kTrayGroup << "\" conaffinity=\"0\"/>\n";
   // Objects: rigid parts of the tray body, one slot each; absent ones get zero mass at run time.
   for (std::size_t k = 0; k < object_slots.size(); ++k) {
     const auto& o = object_slots[k];
@@ -214,13 +220,35 @@ std::string build(const backend::SimCellConfig& config, const MujocoOptions& opt
         << "        <site name=\"wrist_sensor_" << i + 1 << "\" size=\"0.005\"/>\n"
         << "        <geom name=\"" << lower_pad_geom(i) << "\" type=\"box\"";
     xml.pose(X_S_lower);
-    // The supporting pad's contacts are softer than the default (docs/mujoco.md, "Supporting
-    // pad"); priority makes MuJoCo use this geom's solimp for its tray contacts.
-    xml << " priority=\"1\" solimp=\"" << options.support_pad_impedance << ' '
-        << std::max(options.support_pad_impedance, 0.9) << " 0.001\"";
     xml << " size=\"" << pad_ht << ' ' << pad_hw << ' ' << kPadHalfDepth << "\" contype=\""
-        << kPadGroup << "\" conaffinity=\"" << kPadGroup << "\"/>\n"
-        << "        <body name=\"" << finger_body(i) << '"';
+        << kPadGroup << "\" conaffinity=\"" << kPadGroup << "\"/>\n";
+    // The pads' contact spheres (kPadContactPoints), at the corners of each pad's face.
+    // `face` is the centre of the face on the tray, `towards_tray` its normal, both in the
+    // frame the geoms are written in.
+    auto pad_points = [&](auto name, const Vector3& face, const Vector3& towards_tray,
+                          const Vector3& y, const Vector3& z, const char* indent,
+                          const std::string& extra) {
+      for (int c = 0; c < kPadContactPoints; ++c) {
+        const double sy = (c & 1) != 0 ? 1.0 : -1.0, sz = (c & 2) != 0 ? 1.0 : -1.0;
+        const Vector3 centre =
+            face - kPadPointRadius * towards_tray + sy * pad_hw * y + sz * kPadHalfDepth * z;
+        xml << indent << "<geom name=\"" << name(i, c) << "\" type=\"sphere\" size=\""
+            << kPadPointRadius << "\" pos=\"";
+        xml.vec(centre);
+        xml << '"' << extra << " contype=\"0\" conaffinity=\"" << kTrayGroup << "\"/>\n";
+      }
+    };
+    // The supporting pad's contacts are softer than the default (docs/mujoco.md, "Supporting
+    // pad"); priority makes MuJoCo use these geoms' solimp for their tray contacts.
+    {
+      std::ostringstream soft;
+      soft << std::setprecision(12) << " priority=\"1\" solimp=\"" << options.support_pad_impedance
+           << ' ' << std::max(options.support_pad_impedance, 0.9) << " 0.001\"";
+      const RotationMatrix& R = X_S_lower.linear();
+      pad_points(lower_pad_point_geom, X_S_lower.translation() + s * pad_ht * R.col(0),
+                 s * R.col(0), R.col(1), R.col(2), "        ", soft.str());
+    }
+    xml << "        <body name=\"" << finger_body(i) << '"';
     xml.pose(X_S_upper);
     xml << ">\n          <joint name=\"" << finger_joint(i) << "\" type=\"slide\" axis=\"" << -s
         << " 0 0\" limited=\"true\" range=\"" << -gripper.max_opening
@@ -229,8 +257,10 @@ std::string build(const backend::SimCellConfig& config, const MujocoOptions& opt
         << "\" diaginertia=\"1e-6 1e-6 1e-6\"/>\n"
         << "          <geom name=\"" << upper_pad_geom(i) << "\" type=\"box\" size=\"" << pad_ht
         << ' ' << pad_hw << ' ' << kPadHalfDepth << "\" contype=\"" << kPadGroup
-        << "\" conaffinity=\"" << kPadGroup << "\"/>\n"
-        << "          <geom name=\"" << finger_geom(i) << "\" type=\"box\" pos=\"0 0 "
+        << "\" conaffinity=\"" << kPadGroup << "\"/>\n";
+    pad_points(upper_pad_point_geom, Vector3(-s * pad_ht, 0, 0), Vector3(-s, 0, 0),
+               Vector3::UnitY(), Vector3::UnitZ(), "          ", "");
+    xml << "          <geom name=\"" << finger_geom(i) << "\" type=\"box\" pos=\"0 0 "
         << finger_centre_z << "\" size=\"" << pad_ht << ' ' << pad_hw << ' ' << finger_half_length
         << "\" contype=\"0\" conaffinity=\"" << kObjectGroup << "\"/>\n"
         << "        </body>\n      </body>\n    </body>\n";

@@ -34,6 +34,9 @@ std::string tool_body(int arm);
 std::string finger_body(int arm);
 std::string lower_pad_geom(int arm);
 std::string upper_pad_geom(int arm);
+/// The spheres through which a pad touches the tray (corner 0-3; see kPadContactPoints).
+std::string lower_pad_point_geom(int arm, int corner);
+std::string upper_pad_point_geom(int arm, int corner);
 std::string finger_geom(int arm);
 std::string finger_joint(int arm);
 std::string mount_joint(int arm);
@@ -47,10 +50,20 @@ std::string object_geom(std::size_t k);
 inline constexpr const char* kTrayBody = "tray";
 inline constexpr const char* kTrayGeom = "tray_plate";
 
-/// Collision groups (contype / conaffinity bits): pads touch the tray and each other; the
-/// fingers' full bodies touch the objects only.
+/// Collision groups (contype / conaffinity bits): the pads' boxes touch each other (the
+/// grippers colliding), the pads' contact spheres touch the tray, the fingers' full bodies touch
+/// the objects only.
 inline constexpr int kPadGroup = 1;
 inline constexpr int kObjectGroup = 2;
+inline constexpr int kTrayGroup = 4;
+
+/// Each pad touches the tray through a small sphere at each corner of its face, not through its
+/// box: MuJoCo 2.2.2's box-box collider gave a pad that hangs over the tray's edge (a grasp
+/// less than kPadHalfDepth from the edge) contacts at half their true depth for single physics
+/// steps, and every such step kicked the tray (docs/mujoco.md, "Pad contacts").
+inline constexpr int kPadContactPoints = 4;
+/// Radius of those spheres [m]; their lowest points lie in the pad's face.
+inline constexpr double kPadPointRadius = 0.001;
 
 /// The MJCF text: the tray (free body, frame T, objects as parts of it: one slot per object
 /// that is ever on the tray), two grippers welded to mocap flanges, the grip actuators and the

@@ -121,6 +121,10 @@ struct MujocoCell::Impl {
   struct GripperIds {
     int flange_mocap = -1, tool = -1, finger = -1;
     int lower_pad = -1, upper_pad = -1, finger_shape = -1;
+    // The spheres through which the pads touch the tray (mjcf::kPadContactPoints).
+    std::array<int, mjcf::kPadContactPoints> lower_points{}, upper_points{};
+    // Their positions in the model (in the gripper's and in the finger's frame).
+    std::array<Vector3, mjcf::kPadContactPoints> lower_nominal{}, upper_nominal{};
     int finger_qpos = -1, mount_qpos = -1, actuator = -1, force_adr = -1, torque_adr = -1;
   };
   // One object that is on the tray at some time, and its rigid part of the tray body.
@@ -284,6 +288,9 @@ struct MujocoCell::Impl {
         m->geom_contype[pad] = 0;
         m->geom_conaffinity[pad] = 0;
       }
+      for (const auto& points : {g.lower_points, g.upper_points}) {
+        for (const int point : points) m->geom_conaffinity[point] = 0;
+      }
     }
   }
 
@@ -394,8 +401,11 @@ struct MujocoCell::Impl {
       const int other = con.geom1 == tray_geom   ? con.geom2
                         : con.geom2 == tray_geom ? con.geom1
                                                  : -1;
-      for (int i = 0; i < 2; ++i)
-        touches[idx(i)] = touches[idx(i)] || other == ids[idx(i)].lower_pad;
+      for (int i = 0; i < 2; ++i) {
+        const auto& points = ids[idx(i)].lower_points;
+        touches[idx(i)] =
+            touches[idx(i)] || std::find(points.begin(), points.end(), other) != points.end();
+      }
     }
     for (int i = 0; i < 2; ++i) {
       if (!touches[idx(i)] && grippers[idx(i)].mode != robot::GripperMode::kOpen &&
@@ -405,9 +415,14 @@ struct MujocoCell::Impl {
     }
   }
 
+  // The gripper whose pad (its box or one of its contact spheres) `geom` is, or -1.
   int gripper_of_pad(int geom) const {
     for (int i = 0; i < 2; ++i) {
-      if (geom == ids[idx(i)].lower_pad || geom == ids[idx(i)].upper_pad) return i;
+      const GripperIds& g = ids[idx(i)];
+      if (geom == g.lower_pad || geom == g.upper_pad) return i;
+      for (const auto& points : {g.lower_points, g.upper_points}) {
+        if (std::find(points.begin(), points.end(), geom) != points.end()) return i;
+      }
     }
     return -1;
   }
@@ -606,6 +621,44 @@ struct MujocoCell::Impl {
     backend::sample_vision(vision, t, X_BT, config, rng);
   }
 
+  // Each pad touches the tray at the corners of the part of its face that lies on the tray, as a
+  // correct box-box collider would clip it: a contact sphere whose corner is beyond the outline
+  // (a grasp less than mjcf::kPadHalfDepth from the edge) moves along the approach axis to the
+  // edge. Left at the corner, it would touch the tray's edge with its round side, and the grip
+  // force would push the tray sideways (measured: a squeeze between the grippers that grew with
+  // the grip force until an arm was overloaded).
+  void clip_pad_points() {
+    const RigidTransform X_TB = X_BT.inverse();
+    const double half_width = 0.5 * config.gripper.finger_width;
+    const Vector3 z_S = X_SG.linear().col(2);  // the approach axis in the gripper's frame
+    for (int i = 0; i < 2; ++i) {
+      const GripperIds& g = ids[idx(i)];
+      const RigidTransform X_TG = X_TB * body_pose(d.get(), g.tool) * X_SG;
+      auto on_tray = [&](double y, double z) {
+        return config.tray.outline.contains((X_TG * Vector3(0.0, y, z)).head<2>());
+      };
+      for (int c = 0; c < mjcf::kPadContactPoints; ++c) {
+        const double y = ((c & 1) != 0 ? 1.0 : -1.0) * half_width;
+        const double z_nominal = ((c & 2) != 0 ? 1.0 : -1.0) * mjcf::kPadHalfDepth;
+        double z = z_nominal;
+        if (!on_tray(y, z) && on_tray(y, 0.0)) {
+          double inside = 0.0, outside = z_nominal;
+          for (int k = 0; k < 24; ++k) {  // to 1 nm
+            const double mid = 0.5 * (inside + outside);
+            (on_tray(y, mid) ? inside : outside) = mid;
+          }
+          z = inside;
+        }
+        const Vector3 lower = g.lower_nominal[idx(c)] + (z - z_nominal) * z_S;
+        const Vector3 upper = g.upper_nominal[idx(c)] + (z - z_nominal) * Vector3::UnitZ();
+        for (int a = 0; a < 3; ++a) {
+          m->geom_pos[3 * g.lower_points[idx(c)] + a] = lower[a];
+          m->geom_pos[3 * g.upper_points[idx(c)] + a] = upper[a];
+        }
+      }
+    }
+  }
+
   void step(double dt) {
     if (!settling) {
       t += dt;
@@ -619,6 +672,7 @@ struct MujocoCell::Impl {
       apply_object_slides(dt);
     }
     apply_grip_controls();
+    clip_pad_points();
     integrate(X_BS_from);
     update_truth(dt);
   }
@@ -738,6 +792,14 @@ MujocoCell::MujocoCell(const SimCellConfig& config, const MujocoOptions& options
     g.finger = s.id(mjOBJ_BODY, mjcf::finger_body(i));
     g.lower_pad = s.id(mjOBJ_GEOM, mjcf::lower_pad_geom(i));
     g.upper_pad = s.id(mjOBJ_GEOM, mjcf::upper_pad_geom(i));
+    for (int c = 0; c < mjcf::kPadContactPoints; ++c) {
+      g.lower_points[idx(c)] = s.id(mjOBJ_GEOM, mjcf::lower_pad_point_geom(i, c));
+      g.upper_points[idx(c)] = s.id(mjOBJ_GEOM, mjcf::upper_pad_point_geom(i, c));
+      for (int a = 0; a < 3; ++a) {
+        g.lower_nominal[idx(c)][a] = s.m->geom_pos[3 * g.lower_points[idx(c)] + a];
+        g.upper_nominal[idx(c)][a] = s.m->geom_pos[3 * g.upper_points[idx(c)] + a];
+      }
+    }
     g.finger_shape = s.id(mjOBJ_GEOM, mjcf::finger_geom(i));
     g.finger_qpos = s.m->jnt_qposadr[s.id(mjOBJ_JOINT, mjcf::finger_joint(i))];
     g.mount_qpos = s.m->jnt_qposadr[s.id(mjOBJ_JOINT, mjcf::mount_joint(i))];

@@ -359,6 +359,70 @@ TEST(MujocoCell, SlidingOnATiltedPathKeepsTheTrayOnTheSupportingPads) {
   EXPECT_LT(max_jump[1], 0.02);
 }
 
+// (c3) A grasp near the tray's edge (docs/mujoco.md, "Pad contacts"). reproduce --backend mujoco
+// ended force seed 5 (a drop) and both seed 2011 (torque_limit) with the holding arm 5.6 and
+// 5.1 mm from the edge, its pad 0.4-0.9 mm over it, while the other gripper changed its force or
+// slid: MuJoCo 2.2.2's box-box collider gave that pad's tray contacts at half their depth for
+// single physics steps, every 7-11 ms, and each such step kicked the tray (0.03 rad/s); the
+// holding arm's wrist torque jumped by up to 0.28 N m between control steps while its contact
+// forces carried 0.03 N m. The pads now touch the tray through spheres at the corners of the
+// part of their face on the tray (a sphere left at a corner over the edge touched the edge with
+// its round side, and the grip force squeezed the tray between the grippers: 1.7 N more on the
+// two arms within 0.1 s of seed 5's regrip at the edge). Here gripper 2 slides to 5.6 mm from
+// the edge and closes; then gripper 1 opens to its sliding force, slides and closes again.
+TEST(MujocoCell, GraspAtTheTrayEdgeHoldsWhileTheOtherGripperRegrips) {
+  SimCellConfig config = cell_with_mug();
+  config.initial_grasps[1] = {Vector2(0.13, -0.03), kPi};
+  MujocoCell sim(config);
+  robot::Cell cell = sim.cell();
+  activate(cell);
+  std::array<Wrench, 2> last{sim.measured_wrench(0), sim.measured_wrench(1)};
+  std::array<double, 2> max_jump{0.0, 0.0};
+  auto track = [&] {
+    for (std::size_t i = 0; i < 2; ++i) {
+      const Wrench w = sim.measured_wrench(static_cast<int>(i));
+      max_jump[i] = std::max(max_jump[i], (w.torque() - last[i].torque()).norm());
+      last[i] = w;
+    }
+  };
+  auto run = [&](double duration) {
+    for (int k = 0; k < static_cast<int>(duration / config.physics_dt); ++k) {
+      sim.advance_to(sim.now() + config.physics_dt);
+      track();
+    }
+  };
+  // |f1| + |f2| beyond the weight: how hard the grippers squeeze the tray between them.
+  auto squeeze = [&] {
+    const auto& truth = sim.truth();
+    return truth.arm_force[0] + truth.arm_force[1] - truth.load.f_com.norm();
+  };
+  ASSERT_EQ(cell.grippers[1]->request_slide(5.0), robot::ReturnType::kOk);
+  run(config.gripper_latency + 0.05);
+  slide_arm(sim, 1, Vector2(0.1444, -0.03), 0.5);
+  ASSERT_EQ(cell.grippers[1]->request_grip(20.0), robot::ReturnType::kOk);
+  run(config.gripper_latency + 0.1);
+  ASSERT_FALSE(sim.truth().dropped) << sim.truth().failure;
+  const double squeeze_at_edge = squeeze();
+  max_jump = {0.0, 0.0};
+  ASSERT_EQ(cell.grippers[0]->request_slide(5.0), robot::ReturnType::kOk);
+  run(config.gripper_latency + 0.05);
+  slide_arm(sim, 0, sim.truth().contacts[0].p_T + Vector2(0.03, 0.03), 1.0, track);
+  ASSERT_EQ(cell.grippers[0]->request_grip(20.0), robot::ReturnType::kOk);
+  run(config.gripper_latency + 0.1);
+  ASSERT_FALSE(sim.truth().dropped) << sim.truth().failure;
+  std::printf(
+      "gripper 2 %.2f mm from the edge: squeeze %.3f N; then while gripper 1 regrips: largest "
+      "wrist torque change in one control step %.4f / %.4f N m, peak load %.2f of the limit, "
+      "supporting pad without the tray in %ld / %ld physics steps\n",
+      1e3 * (0.15 - sim.truth().contacts[1].p_T.x()), squeeze_at_edge, max_jump[0], max_jump[1],
+      sim.truth().peak_load_ratio, sim.support_losses(0), sim.support_losses(1));
+  EXPECT_LT(squeeze_at_edge, 0.05);
+  EXPECT_LT(max_jump[0], 0.02);
+  EXPECT_LT(max_jump[1], 0.02);
+  EXPECT_LT(sim.truth().peak_load_ratio, 1.0);
+  EXPECT_EQ(sim.support_losses(1), 0);
+}
+
 // (d) An object too heavy for the arms drops the tray: the failure names the overloaded arm and
 // the tray falls.
 TEST(MujocoCell, OverloadDropsTheTray) {
