@@ -635,10 +635,10 @@ struct MujocoCell::Impl {
   void clip_pad_points() {
     const RigidTransform X_TB = X_BT.inverse();
     const double half_width = 0.5 * config.gripper.finger_width;
-    const Vector3 z_S = X_SG.linear().col(2);  // the approach axis in the gripper's frame
     for (int i = 0; i < 2; ++i) {
+      const Vector3 z_S = X_SG[idx(i)].linear().col(2);  // the approach axis in the tool's frame
       const GripperIds& g = ids[idx(i)];
-      const RigidTransform X_TG = X_TB * body_pose(d.get(), g.tool) * X_SG;
+      const RigidTransform X_TG = X_TB * body_pose(d.get(), g.tool) * X_SG[idx(i)];
       auto on_tray = [&](double y, double z) {
         return config.tray.outline.contains((X_TG * Vector3(0.0, y, z)).head<2>());
       };
