@@ -90,6 +90,20 @@ if(WRENCH_BALANCING_BUILD_MUJOCO AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/muj
 endif()
 
 # ---------------------------------------------------------------------------------------------
+# wrench_balancing::urdf — optional: arm chains from URDF robot descriptions (urdfdom, private);
+# see docs/bring_your_own_robot.md.
+if(WRENCH_BALANCING_BUILD_URDF)
+  wrench_balancing_sources(WB_URDF_SOURCES urdf)
+  add_library(wrench_balancing_urdf ${WB_URDF_SOURCES})
+  add_library(wrench_balancing::urdf ALIAS wrench_balancing_urdf)
+  wrench_balancing_library_properties(wrench_balancing_urdf urdf)
+  # The motion layer's chains and cell kinematics are compiled into the library.
+  target_link_libraries(wrench_balancing_urdf
+    PUBLIC wrench_balancing::wrench_balancing
+    PRIVATE urdfdom::urdfdom_model console_bridge::console_bridge)
+endif()
+
+# ---------------------------------------------------------------------------------------------
 # wrench_balancing::sim — experiments: the simulated cells (backend/, mock/, MuJoCo when built),
 # scenario files (yaml-cpp, private) and the episode runner (sim/).
 wrench_balancing_sources(WB_SIM_SOURCES backend mock scenario sim)
@@ -99,6 +113,13 @@ wrench_balancing_library_properties(wrench_balancing_sim sim)
 target_link_libraries(wrench_balancing_sim
   PUBLIC wrench_balancing::wrench_balancing
   PRIVATE yaml-cpp)
+# Scenarios with `robot.urdf` load their robot through the URDF component.
+if(TARGET wrench_balancing_urdf)
+  target_link_libraries(wrench_balancing_sim PUBLIC wrench_balancing::urdf)
+  target_compile_definitions(wrench_balancing_sim PRIVATE WRENCH_BALANCING_HAVE_URDF=1)
+else()
+  target_compile_definitions(wrench_balancing_sim PRIVATE WRENCH_BALANCING_HAVE_URDF=0)
+endif()
 if(TARGET wrench_balancing_mujoco)
   target_link_libraries(wrench_balancing_sim PUBLIC wrench_balancing::mujoco)
   target_compile_definitions(wrench_balancing_sim PRIVATE WRENCH_BALANCING_HAVE_MUJOCO=1)
@@ -172,19 +193,6 @@ if(TARGET wrench_balancing_yumi AND (WRENCH_BALANCING_BUILD_TESTS OR WRENCH_BALA
   endif()
 endif()
 
-# ---------------------------------------------------------------------------------------------
-# wrench_balancing::urdf — optional: arm chains from URDF robot descriptions (urdfdom, private);
-# see docs/bring_your_own_robot.md.
-if(WRENCH_BALANCING_BUILD_URDF)
-  wrench_balancing_sources(WB_URDF_SOURCES urdf)
-  add_library(wrench_balancing_urdf ${WB_URDF_SOURCES})
-  add_library(wrench_balancing::urdf ALIAS wrench_balancing_urdf)
-  wrench_balancing_library_properties(wrench_balancing_urdf urdf)
-  # The motion layer's chains and cell kinematics are compiled into the library.
-  target_link_libraries(wrench_balancing_urdf
-    PUBLIC wrench_balancing::wrench_balancing
-    PRIVATE urdfdom::urdfdom_model console_bridge::console_bridge)
-endif()
 
 # ---------------------------------------------------------------------------------------------
 if(WRENCH_BALANCING_BUILD_CLI)

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <initializer_list>
 #include <map>
@@ -538,8 +539,67 @@ void parse_estimation(const Reader& r, const YAML::Node& n, const std::string& p
   if (n["rate_hz"]) e.rate = r.positive(n["rate_hz"], Reader::join(path, "rate_hz"));
 }
 
+FrameKey parse_frame(const Reader& r, const YAML::Node& n, const std::string& path) {
+  r.check_keys(n, path, {"link", "xyz", "rpy"});
+  FrameKey f;
+  if (n["link"]) f.link = r.string(n["link"], Reader::join(path, "link"));
+  if (n["xyz"]) f.X_LinkFrame.translation() = r.vector<3>(n["xyz"], Reader::join(path, "xyz"));
+  if (n["rpy"]) {
+    const Vector3 rpy = r.vector<3>(n["rpy"], Reader::join(path, "rpy"));  // R = Rz Ry Rx
+    f.X_LinkFrame.linear() = (Eigen::AngleAxisd(rpy.z(), Vector3::UnitZ()) *
+                              Eigen::AngleAxisd(rpy.y(), Vector3::UnitY()) *
+                              Eigen::AngleAxisd(rpy.x(), Vector3::UnitX()))
+                                 .toRotationMatrix();
+  }
+  return f;
+}
+
+void parse_robot_arms(const Reader& r, const YAML::Node& n, const std::string& path,
+                      RobotSection& robot) {
+  r.expect_sequence(n, path);
+  if (n.size() != 2)
+    r.fail(n, path, "expected two arms (arm 1, arm 2), got " + std::to_string(n.size()));
+  for (std::size_t i = 0; i < 2; ++i) {
+    const YAML::Node a = n[i];
+    const std::string p = path + "[" + std::to_string(i) + "]";
+    r.check_keys(a, p,
+                 {"name", "base_link", "tip_link", "tcp", "sensor", "home_deg", "payload_kg",
+                  "tool_mass_kg", "tool_com"});
+    RobotArmSection& arm = robot.arms[i];
+    if (a["name"]) arm.name = r.string(a["name"], Reader::join(p, "name"));
+    if (a["base_link"]) arm.base_link = r.string(a["base_link"], Reader::join(p, "base_link"));
+    if (!a["tip_link"]) r.fail(a, p, "tip_link is required (where the arm's chain ends)");
+    arm.tip_link = r.string(a["tip_link"], Reader::join(p, "tip_link"));
+    if (a["tcp"]) arm.tcp = parse_frame(r, a["tcp"], Reader::join(p, "tcp"));
+    if (a["sensor"]) arm.sensor = parse_frame(r, a["sensor"], Reader::join(p, "sensor"));
+    if (a["home_deg"]) {
+      const YAML::Node h = a["home_deg"];
+      const std::string hp = Reader::join(p, "home_deg");
+      r.expect_sequence(h, hp);
+      for (std::size_t j = 0; j < h.size(); ++j) {
+        arm.home.push_back(r.number(h[j], hp + "[" + std::to_string(j) + "]") * kDegree);
+      }
+    }
+    if (a["payload_kg"]) arm.payload = r.positive(a["payload_kg"], Reader::join(p, "payload_kg"));
+    if (a["tool_mass_kg"]) {
+      arm.tool_mass = r.non_negative(a["tool_mass_kg"], Reader::join(p, "tool_mass_kg"));
+    }
+    if (a["tool_com"]) arm.tool_com = r.vector<3>(a["tool_com"], Reader::join(p, "tool_com"));
+  }
+}
+
 void parse_robot(const Reader& r, const YAML::Node& n, const std::string& path, Scenario& s) {
-  r.check_keys(n, path, {"payload_kg", "tray_pose"});
+  r.check_keys(n, path, {"payload_kg", "tray_pose", "urdf", "base_link", "arms"});
+  if (n["urdf"]) {
+    s.robot.urdf = r.string(n["urdf"], Reader::join(path, "urdf"));
+    if (s.robot.urdf.empty()) r.fail(n["urdf"], Reader::join(path, "urdf"), "must not be empty");
+    if (!n["arms"])
+      r.fail(n, path, "a robot from `urdf` needs `arms` (arm 1 and arm 2: tip_link ...)");
+  } else if (n["arms"] || n["base_link"]) {
+    r.fail(n, path, "`arms` and `base_link` describe a robot loaded from `urdf`; give `urdf` too");
+  }
+  if (n["base_link"]) s.robot.base_link = r.string(n["base_link"], Reader::join(path, "base_link"));
+  if (n["arms"]) parse_robot_arms(r, n["arms"], Reader::join(path, "arms"), s.robot);
   if (n["payload_kg"])
     s.robot.payload = r.positive(n["payload_kg"], Reader::join(path, "payload_kg"));
   if (n["tray_pose"]) {
@@ -760,7 +820,13 @@ Scenario load_scenario_file(const std::string& path) {
   if (!file) throw std::runtime_error("cannot open scenario file '" + path + "'");
   std::stringstream text;
   text << file.rdbuf();
-  return load_scenario_string(text.str(), path);
+  Scenario s = load_scenario_string(text.str(), path);
+  // robot.urdf is relative to the scenario file.
+  if (!s.robot.urdf.empty() && std::filesystem::path(s.robot.urdf).is_relative()) {
+    s.robot.urdf =
+        (std::filesystem::path(path).parent_path() / s.robot.urdf).lexically_normal().string();
+  }
+  return s;
 }
 
 // ---- derived quantities -------------------------------------------------------------------------

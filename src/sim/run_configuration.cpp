@@ -8,6 +8,10 @@
 
 #include <wrench_balancing/core/angles.hpp>
 #include <wrench_balancing/mock/mock_cell.hpp>
+#include <wrench_balancing/motion/yumi_model.hpp>
+#if WRENCH_BALANCING_HAVE_URDF
+#include <wrench_balancing/urdf/urdf_chain.hpp>
+#endif
 #if WRENCH_BALANCING_HAVE_MUJOCO
 #include <wrench_balancing/mujoco/mujoco_cell.hpp>
 #endif
@@ -17,9 +21,42 @@ namespace {
 
 constexpr std::size_t k(int i) { return static_cast<std::size_t>(i); }
 
+// The robot of a scenario: the built-in YuMi, or the arms of `robot.urdf`.
+motion::CellKinematics kinematics_from(const scenario::Scenario& s) {
+  if (s.robot.urdf.empty()) return motion::yumi_kinematics();
+#if WRENCH_BALANCING_HAVE_URDF
+  std::array<urdf::ArmSpec, 2> specs;
+  for (std::size_t i = 0; i < 2; ++i) {
+    const scenario::RobotArmSection& a = s.robot.arms[i];
+    urdf::ArmSpec& spec = specs[i];
+    spec.name = a.name.empty() ? "arm" + std::to_string(i + 1) : a.name;
+    spec.base_link = a.base_link;
+    spec.tip_link = a.tip_link;
+    if (a.tcp) spec.options.tcp = urdf::FrameSpec{a.tcp->link, a.tcp->X_LinkFrame};
+    if (a.sensor) spec.options.sensor = urdf::FrameSpec{a.sensor->link, a.sensor->X_LinkFrame};
+    if (a.home.size() > static_cast<std::size_t>(kMaxArmJoints)) {
+      throw_invalid_argument(s.source, "robot.arms[" + std::to_string(i) + "].home_deg",
+                             a.home.size(), "has more values than an arm has joints");
+    }
+    spec.home =
+        Eigen::Map<const Eigen::VectorXd>(a.home.data(), static_cast<Eigen::Index>(a.home.size()));
+  }
+  try {
+    return urdf::load_cell_kinematics(s.robot.urdf, s.robot.base_link, specs);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(s.source + ": robot.urdf '" + s.robot.urdf + "': " + e.what());
+  }
+#else
+  throw_invalid_argument(s.source, "robot.urdf", s.robot.urdf,
+                         "this build has no URDF loader: install liburdfdom-dev and configure "
+                         "with WRENCH_BALANCING_WITH_URDF=ON");
+#endif
+}
+
 backend::SimCellConfig cell_config_from(const scenario::Scenario& s,
-                                        const model::ArmLoadLimits& limits) {
+                                        const std::array<model::ArmLoadLimits, 2>& limits) {
   backend::SimCellConfig c = backend::SimCellConfig::paper_cell();
+  c.kinematics = kinematics_from(s);
   c.tray = s.tray;
   c.gripper = s.gripper;
   c.objects = s.objects;
@@ -45,13 +82,24 @@ backend::SimCellConfig cell_config_from(const scenario::Scenario& s,
   c.torque_noise = s.simulation.torque_noise;
   c.grasp_stiffness = s.simulation.grasp_stiffness;
   c.seed = s.simulation.seed;
-  c.payload = {limits, limits};
-  for (auto& tool : c.tools) tool.mass = s.gripper.mass;
+  c.payload = limits;
+  for (std::size_t i = 0; i < 2; ++i) {
+    estimation::ToolParameters& tool = c.tools[i];
+    const scenario::RobotArmSection& arm = s.robot.arms[i];
+    tool.mass = arm.tool_mass.value_or(s.gripper.mass);
+    if (arm.tool_com) {
+      tool.p_SoC = *arm.tool_com;
+    } else if (!s.robot.urdf.empty()) {
+      // Not the SmartGripper of the paper cell: a tool's COM taken 40 % of the way from the
+      // sensor to the TCP (the scenario's tool_com says better).
+      tool.p_SoC = 0.4 * c.kinematics.arms[i].sensor_to_tcp().translation();
+    }
+  }
   return c;
 }
 
-pipeline::StandardPlannerConfig planner_config_from(const scenario::Scenario& s,
-                                                    const model::ArmLoadLimits& limits) {
+pipeline::StandardPlannerConfig planner_config_from(
+    const scenario::Scenario& s, const std::array<model::ArmLoadLimits, 2>& limits) {
   pipeline::StandardPlannerConfig p;
   p.tray = s.tray;
   p.gripper = s.gripper;
@@ -72,21 +120,21 @@ pipeline::StandardPlannerConfig planner_config_from(const scenario::Scenario& s,
   // The Balancer refuses a plan whose predicted peak load passes load_margin x the limit, so
   // load-aware ordering chooses among the candidates within that same bound.
   const double margin = pipeline::BalancerOptions{}.load_margin;
-  p.in_hand.limits.max_force = {margin * limits.max_force, margin * limits.max_force};
-  p.in_hand.limits.max_torque = {margin * limits.max_torque, margin * limits.max_torque};
+  p.in_hand.limits.max_force = {margin * limits[0].max_force, margin * limits[1].max_force};
+  p.in_hand.limits.max_torque = {margin * limits[0].max_torque, margin * limits[1].max_torque};
   return p;
 }
 
 pipeline::BalancerOptions balancer_options_from(const scenario::Scenario& s,
                                                 const backend::SimCellConfig& cell,
-                                                const model::ArmLoadLimits& limits) {
+                                                const std::array<model::ArmLoadLimits, 2>& limits) {
   pipeline::BalancerOptions o;
   o.tools = cell.tools;
   o.kinematics = cell.kinematics;
   o.tray_thickness = s.tray.thickness;
   o.estimator.filter.observation_covariance = s.estimation.observation_noise * Matrix3::Identity();
   o.estimator.filter.process_noise = s.estimation.process_noise * Matrix2::Identity();
-  o.safety.arms = {limits, limits};
+  o.safety.arms = limits;
   // The Balancer judges a move by the errors the user balances for.
   o.force_weight = s.balancing.weights.alpha > 0.0 ? 1.0 : 0.0;
   o.torque_weight = s.balancing.weights.beta > 0.0 ? 10.0 : 0.0;
@@ -111,13 +159,22 @@ bool backend_available(Backend backend) noexcept {
   return false;
 }
 
-model::ArmLoadLimits arm_load_limits(const scenario::Scenario& s) {
-  model::ArmLoadLimits limits;
-  limits.max_force = (s.robot.payload - s.gripper.mass) * kStandardGravity;
-  if (!(limits.max_force > 0.0)) {
-    throw_invalid_argument(s.source, "robot.payload_kg", s.robot.payload,
-                           "must exceed the gripper's mass (" + std::to_string(s.gripper.mass) +
-                               " kg): the payload counts the gripper");
+std::array<model::ArmLoadLimits, 2> arm_load_limits(const scenario::Scenario& s) {
+  std::array<model::ArmLoadLimits, 2> limits;
+  for (std::size_t i = 0; i < 2; ++i) {
+    const double payload = s.robot.arm_payload(i);
+    const double tool = s.robot.arms[i].tool_mass.value_or(s.gripper.mass);
+    limits[i].max_force = (payload - tool) * kStandardGravity;
+    // The torque limit is the YuMi's assumption (its payload at 6 cm) scaled by the payload.
+    limits[i].max_torque = model::ArmLoadLimits{}.max_torque * payload / 0.5;
+    if (!(limits[i].max_force > 0.0)) {
+      const std::string field = s.robot.arms[i].payload
+                                    ? "robot.arms[" + std::to_string(i) + "].payload_kg"
+                                    : std::string("robot.payload_kg");
+      throw_invalid_argument(s.source, field, payload,
+                             "must exceed the tool's mass (" + std::to_string(tool) +
+                                 " kg): the payload counts the gripper");
+    }
   }
   return limits;
 }
@@ -127,14 +184,16 @@ namespace {
 // Refuses, before anything moves, a load that the two arms cannot carry at any grasp: together
 // they carry at most twice one arm's force limit, whatever the split. Checked for the load at
 // the start and after every scripted event.
-void check_carriable(const scenario::Scenario& s, const model::ArmLoadLimits& limits) {
-  const double capacity = 2.0 * limits.max_force;
+void check_carriable(const scenario::Scenario& s,
+                     const std::array<model::ArmLoadLimits, 2>& limits) {
+  const double capacity = limits[0].max_force + limits[1].max_force;
   auto check = [&](const model::TrayLoad& load, const std::string& when) {
     const double weight = load.f_com.norm();
     if (weight > capacity) {
       std::ostringstream m;
       m << "the load " << when << " weighs " << weight << " N (" << load.mass
-        << " kg); two arms carry at most 2 x " << limits.max_force << " N = " << capacity
+        << " kg); two arms carry at most " << limits[0].max_force << " + " << limits[1].max_force
+        << " N = " << capacity
         << " N at any grasp (robot.payload_kg less the gripper's mass, per arm)";
       throw_invalid_argument(s.source, m.str());
     }
@@ -159,7 +218,7 @@ void check_carriable(const scenario::Scenario& s, const model::ArmLoadLimits& li
 }  // namespace
 
 RunConfiguration configure(const scenario::Scenario& s) {
-  const model::ArmLoadLimits limits = arm_load_limits(s);
+  const std::array<model::ArmLoadLimits, 2> limits = arm_load_limits(s);
   check_carriable(s, limits);
   RunConfiguration r;
   r.cell = cell_config_from(s, limits);

@@ -94,13 +94,14 @@ bool grippers_touch(const model::GripperModel& g, const std::array<scenario::Gra
 
 }  // namespace
 
-double initial_load_fraction(const scenario::Scenario& s, const model::ArmLoadLimits& limits) {
+double initial_load_fraction(const scenario::Scenario& s,
+                             const std::array<model::ArmLoadLimits, 2>& limits) {
   const model::TrayLoad load = s.resolved_load();
   const auto& g = *s.grasps.initial;
   const pipeline::PredictedBalance b =
       pipeline::predict_balance(g[0].p, g[1].p, load.p_com, load.f_com);
-  return std::max({b.arm_force[0] / limits.max_force, b.arm_force[1] / limits.max_force,
-                   b.arm_torque[0] / limits.max_torque, b.arm_torque[1] / limits.max_torque});
+  return std::max({b.arm_force[0] / limits[0].max_force, b.arm_force[1] / limits[1].max_force,
+                   b.arm_torque[0] / limits[0].max_torque, b.arm_torque[1] / limits[1].max_torque});
 }
 
 scenario::Scenario sweep_scenario(std::uint32_t seed) {
@@ -143,7 +144,7 @@ SweepEpisode run_sweep_episode(std::uint32_t seed) {
   out.objects = static_cast<int>(s.objects.size());
   // A planner per episode: it knows this episode's objects (StandardPlannerConfig::known_objects).
   const EpisodeResult ep = run_episode(s);
-  const model::ArmLoadLimits limits = arm_load_limits(s);
+  const model::ArmLoadLimits limits = arm_load_limits(s)[0];  // the YuMi's arms are alike
   out.collisions = ep.final_truth.collisions;
   out.last_collision = ep.final_truth.last_collision;
   out.payload_violation =

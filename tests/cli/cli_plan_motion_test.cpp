@@ -186,5 +186,29 @@ TEST(CliPlanMotion, TheFarEdgeIsReachedAtAnAngleTheArmReaches) {
   EXPECT_GT(motion.at("execution_time_s").get<double>(), 0.0);
 }
 
+// Issue 15's check of the URDF path: the YuMi loaded from examples/robots/yumi.urdf plans the
+// same joint trajectories as the built-in model (the file is written from the same numbers; the
+// two chains agree to 1e-9 in tests/urdf/yumi_urdf_test.cpp, and IK is deterministic).
+TEST(CliPlanMotion, TheYumiFromItsUrdfPlansTheSameJointsAsTheBuiltInModel) {
+  const std::string dir = std::string(WRENCH_BALANCING_SOURCE_DIR) + "/examples/scenarios/";
+  std::vector<nlohmann::json> outs;
+  for (const char* name : {"paper_torque_balancing.yaml", "paper_torque_balancing_urdf.yaml"}) {
+    const auto run = run_cli({"plan", "--scenario", dir + name});
+    ASSERT_EQ(run.exit_code, 0) << name << ": " << run.err;
+    outs.push_back(nlohmann::json::parse(run.out));
+    ASSERT_EQ(outs.back().at("motion").at("status"), "ok") << name;
+  }
+  for (std::size_t i = 0; i < 2; ++i) {
+    SCOPED_TRACE("arm " + std::to_string(i + 1));
+    const auto& a = outs[0].at("grippers")[i].at("motion");
+    const auto& b = outs[1].at("grippers")[i].at("motion");
+    ASSERT_TRUE(a.at("moves").get<bool>());
+    const motion::JointVector qa = json_joints(a.at("q_end"));
+    const motion::JointVector qb = json_joints(b.at("q_end"));
+    EXPECT_LT((qa - qb).cwiseAbs().maxCoeff(), 1e-6);
+    EXPECT_NEAR(a.at("duration_s").get<double>(), b.at("duration_s").get<double>(), 1e-6);
+  }
+}
+
 }  // namespace
 }  // namespace wrench_balancing

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
+#include <wrench_balancing/core/types.hpp>
 
 #include "cli/cli_runner.hpp"
 #include "support/xml_check.hpp"
@@ -173,6 +174,55 @@ TEST(CliSimulate, TheDefaultDemoBalancesOnMujocoToOneHundredthOfANewtonMetre) {
   EXPECT_LT(json["requests"][1]["request_time_s"].get<double>(), 13.0);
   EXPECT_GT(json["requests"][0]["final_force_difference_n"].get<double>(),
             5.0 * json["requests"][0]["final_force_error_n"].get<double>());
+}
+
+// Issue 15: a second robot, two 6-joint UR5e arms loaded from examples/robots/dual_ur5e.urdf,
+// runs the same pipeline on both simulated cells: the built-in demo's load, balanced twice
+// (the apple at 12 s), nothing dropped or touched.
+class DualUr5eCell : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(DualUr5eCell, BalancesTheDemoLoad) {
+  const std::string scenario =
+      std::string(WRENCH_BALANCING_SOURCE_DIR) + "/examples/scenarios/dual_ur5e.yaml";
+  const auto run = run_cli(
+      {"simulate", "--scenario", scenario, "--backend", GetParam(), "--json", "--no-files"});
+  if (run.exit_code == 2 && run.err.find("no MuJoCo backend") != std::string::npos) {
+    GTEST_SKIP() << "this build has no MuJoCo backend";
+  }
+  if (run.exit_code == 2 && run.err.find("no URDF loader") != std::string::npos) {
+    GTEST_SKIP() << "this build has no URDF loader";
+  }
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto json = nlohmann::json::parse(run.out);
+  EXPECT_EQ(json["scenario"].get<std::string>(), "dual_ur5e");
+  EXPECT_EQ(json["outcome"].get<std::string>(), "balanced");
+  EXPECT_FALSE(json["dropped"].get<bool>());
+  EXPECT_EQ(json["collisions"].get<int>(), 0);
+  EXPECT_LE(json["final_true_torque_error_nm"].get<double>(), 0.01);
+  // (4.7 kg - 0.9 kg) x g: the scenario's UR5e payload, not the YuMi's 2.65 N.
+  EXPECT_NEAR(json["arm_load_limit_n"].get<double>(), 3.8 * kStandardGravity, 1e-9);
+  ASSERT_EQ(json["requests"].size(), 2u) << run.out;
+  for (const auto& request : json["requests"]) {
+    EXPECT_EQ(request["reason"].get<std::string>(), "executed and verified") << request;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, DualUr5eCell, ::testing::Values("mock", "mujoco"),
+                         [](const ::testing::TestParamInfo<const char*>& p) {
+                           return std::string(p.param);
+                         });
+
+// The yumi-loopback backend speaks EGM, seven joints per arm: a UR5e cell is refused by name.
+TEST(CliSimulate, YumiLoopbackRefusesAnArmThatIsNotAYumis) {
+  const std::string scenario =
+      std::string(WRENCH_BALANCING_SOURCE_DIR) + "/examples/scenarios/dual_ur5e.yaml";
+  const auto run = run_cli(
+      {"simulate", "--scenario", scenario, "--backend", "yumi-loopback", "--json", "--no-files"});
+  if (run.exit_code == 2 && run.err.find("no YuMi adapter") != std::string::npos) {
+    GTEST_SKIP() << "this build has no yumi-loopback backend";
+  }
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  EXPECT_NE(run.err.find("YuMi arms (7 joints) only"), std::string::npos) << run.err;
 }
 
 // --backend yumi-loopback: the real YuMi adapter against the fake controller, in wall time. A

@@ -61,7 +61,7 @@ scenario::Scenario random_scenario(std::uint32_t seed, const model::ArmLoadLimit
       s.simulation.events.push_back(e);
       all.objects.push_back(*e.add);
     }
-    if (initial_load_fraction(all, limits) <= 0.85) return s;
+    if (initial_load_fraction(all, {limits, limits}) <= 0.85) return s;
   }
 }
 

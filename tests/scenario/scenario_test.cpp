@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <cmath>
 #include <string>
 
@@ -170,6 +172,61 @@ TEST(Scenario, WrongTypesAndValuesNameThePathAndLine) {
     const ScenarioError e = error_of(c.text);
     EXPECT_EQ(e.key_path(), c.path) << e.what();
     EXPECT_EQ(e.line(), c.line) << e.what();
+    EXPECT_NE(std::string(e.what()).find(c.words), std::string::npos) << e.what();
+  }
+}
+
+// Issue 15: `robot.urdf` and `robot.arms` read into plain data (the sim layer loads the URDF);
+// the path is taken relative to the scenario file.
+TEST(Scenario, RobotFromAUrdf) {
+  const Scenario s = load_scenario_file(kExampleDir + "dual_ur5e.yaml");
+  EXPECT_EQ(
+      s.robot.urdf,
+      std::filesystem::path(kExampleDir + "../robots/dual_ur5e.urdf").lexically_normal().string());
+  EXPECT_TRUE(std::filesystem::exists(s.robot.urdf)) << s.robot.urdf;
+  EXPECT_EQ(s.robot.base_link, "world");
+  EXPECT_EQ(s.robot.arms[0].name, "right");
+  EXPECT_EQ(s.robot.arms[1].tip_link, "left_gripper_tcp");
+  ASSERT_TRUE(s.robot.arms[0].sensor.has_value());
+  EXPECT_EQ(s.robot.arms[0].sensor->link, "right_ft_sensor");
+  EXPECT_DOUBLE_EQ(*s.robot.arms[1].tool_mass, 0.9);
+  EXPECT_DOUBLE_EQ(s.robot.arm_payload(0), 4.7);
+
+  const Scenario t = load_scenario_string(
+      "tray: {}\nrobot:\n  urdf: /r.urdf\n  arms:\n    - {tip_link: a, payload_kg: 2, home_deg: "
+      "[90, 0], tcp: {xyz: [0, 0, 0.1], rpy: [0, 0, 3.14159265358979]}}\n    - {tip_link: b}\n");
+  EXPECT_EQ(t.robot.urdf, "/r.urdf");
+  EXPECT_DOUBLE_EQ(t.robot.arm_payload(0), 2.0);
+  EXPECT_DOUBLE_EQ(t.robot.arm_payload(1), 0.5);  // robot.payload_kg's default
+  ASSERT_EQ(t.robot.arms[0].home.size(), 2u);
+  EXPECT_NEAR(t.robot.arms[0].home[0], kPi / 2, 1e-15);
+  ASSERT_TRUE(t.robot.arms[0].tcp.has_value());
+  EXPECT_TRUE(t.robot.arms[0].tcp->link.empty());
+  EXPECT_NEAR(t.robot.arms[0].tcp->X_LinkFrame.translation().z(), 0.1, 1e-15);
+}
+
+TEST(Scenario, RobotKeysThatDoNotFitAreErrors) {
+  struct Case {
+    std::string text, path, words;
+  };
+  const Case cases[] = {
+      {"tray: {}\nrobot:\n  arms: []\n", "robot", "give `urdf` too"},
+      {"tray: {}\nrobot:\n  urdf: r.urdf\n", "robot", "needs `arms`"},
+      {"tray: {}\nrobot:\n  urdf: r.urdf\n  arms:\n    - {tip_link: a}\n", "robot.arms",
+       "expected two arms"},
+      {"tray: {}\nrobot:\n  urdf: r.urdf\n  arms:\n    - {tip_link: a}\n    - {name: b}\n",
+       "robot.arms[1]", "tip_link is required"},
+      {"tray: {}\nrobot:\n  urdf: r.urdf\n  arms:\n    - {tip_link: a, tcp: {lnk: x}}\n    - "
+       "{tip_link: b}\n",
+       "robot.arms[0].tcp.lnk", "unknown key"},
+      {"tray: {}\nrobot:\n  urdf: r.urdf\n  arms:\n    - {tip_link: a, payload_kg: 0}\n    - "
+       "{tip_link: b}\n",
+       "robot.arms[0].payload_kg", "must be > 0"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.text);
+    const ScenarioError e = error_of(c.text);
+    EXPECT_EQ(e.key_path(), c.path) << e.what();
     EXPECT_NE(std::string(e.what()).find(c.words), std::string::npos) << e.what();
   }
 }

@@ -125,10 +125,38 @@ struct EstimationSection {
   double rate = 100.0;             ///< F/T sample rate [Hz] (file: rate_hz)
 };
 
-/// `robot:` per-arm payload and the tray's pose in the robot base.
+/// A frame below an arm's last joint: a URDF link and a fixed offset from it (file:
+/// `{link, xyz, rpy}`; link empty = the arm's tip link).
+struct FrameKey {
+  std::string link;
+  RigidTransform X_LinkFrame = RigidTransform::Identity();
+};
+
+/// One entry of `robot.arms` (a robot loaded from `robot.urdf`); arm 1 holds the tray's -x side.
+struct RobotArmSection {
+  std::string name;                 ///< for messages and component names
+  std::string base_link;            ///< optional: checked to hang rigidly below robot.base_link
+  std::string tip_link;             ///< where the chain ends (required)
+  std::optional<FrameKey> tcp;      ///< the TCP (frame G); unset: the tip link
+  std::optional<FrameKey> sensor;   ///< the wrist F/T sensor frame; unset: the last joint's
+  std::vector<double> home;         ///< preferred posture [rad] (file: home_deg); empty: mid
+  std::optional<double> payload;    ///< [kg] (file: payload_kg); unset: robot.payload_kg
+  std::optional<double> tool_mass;  ///< below the sensor [kg] (file: tool_mass_kg)
+  std::optional<Vector3> tool_com;  ///< in the sensor frame [m] (file: tool_com)
+};
+
+/// `robot:` the robot (the built-in YuMi, or any dual-arm robot from a URDF), per-arm payload
+/// and the tray's pose in the robot base.
 struct RobotSection {
   double payload = 0.5;                ///< per arm [kg] (file: payload_kg)
   std::optional<RigidTransform> X_BT;  ///< file: tray_pose {xyz, rpy}; unset = the default
+  /// The robot description (file: urdf, relative to the scenario file; load_scenario_file()
+  /// resolves it). Empty: the built-in YuMi.
+  std::string urdf;
+  std::string base_link;  ///< the frame B the tray pose is given in; empty: the URDF's root link
+  std::array<RobotArmSection, 2> arms{};  ///< with `urdf`: required, arm 1 then arm 2
+  /// The payload of arm i [kg]: its own payload_kg, else robot.payload_kg.
+  double arm_payload(std::size_t i) const { return arms[i].payload.value_or(payload); }
 };
 
 /// One `simulation.events` entry: at time t, add an object or remove one by name.

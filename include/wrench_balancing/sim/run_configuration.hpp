@@ -47,14 +47,17 @@ struct RunConfiguration {
   double duration = 10.0;  ///< simulated time of an episode [s]
 };
 
-/// Builds the cell, planner and Balancer configurations of a scenario. The arm load limits are
-/// the same everywhere: (robot.payload - gripper.mass) * g for the force (the payload counts the
-/// gripper), and the torque limit of model::ArmLoadLimits.
-/// Throws std::invalid_argument for values the scenario reader could not rule out alone.
+/// Builds the cell, planner and Balancer configurations of a scenario. The robot is the built-in
+/// YuMi, or the arms of `robot.urdf` (loaded with urdf::load_cell_kinematics). The arm load
+/// limits are the same everywhere: per arm (payload - tool mass) * g for the force (the payload
+/// counts the gripper; the tool mass is robot.arms[i].tool_mass_kg, else gripper.mass), and
+/// model::ArmLoadLimits' torque limit scaled by payload / 0.5 kg.
+/// Throws std::invalid_argument for values the scenario reader could not rule out alone (and
+/// for a URDF that cannot be loaded, naming the file and the link).
 RunConfiguration configure(const scenario::Scenario& s);
 
-/// The arm load limits a scenario implies (see configure()).
-model::ArmLoadLimits arm_load_limits(const scenario::Scenario& s);
+/// The load limits of arm 1 and arm 2 a scenario implies (see configure()).
+std::array<model::ArmLoadLimits, 2> arm_load_limits(const scenario::Scenario& s);
 
 /// A simulated cell of the chosen backend. Throws std::invalid_argument for an invalid
 /// configuration or a backend this build does not have (the message says how to get it).

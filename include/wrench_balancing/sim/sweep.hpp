@@ -55,7 +55,8 @@ scenario::Scenario sweep_scenario(std::uint32_t seed);
 /// The largest load either arm would carry at the scenario's initial grasps with its objects,
 /// as a fraction of its limit (wrench model, eq. 1-9): the random scenarios redraw above a
 /// threshold, since a tray overloaded before anything moves is not the Balancer's to save.
-double initial_load_fraction(const scenario::Scenario& s, const model::ArmLoadLimits& limits);
+double initial_load_fraction(const scenario::Scenario& s,
+                             const std::array<model::ArmLoadLimits, 2>& limits);
 
 /// Runs episode `seed` on the mock with a StandardPlanner that knows its objects.
 SweepEpisode run_sweep_episode(std::uint32_t seed);
