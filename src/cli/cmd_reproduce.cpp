@@ -13,7 +13,10 @@
 #include <vector>
 
 #include <wrench_balancing/scenario/scenario.hpp>
+#include <wrench_balancing/pipeline/balancer.hpp>
 #include <wrench_balancing/sim/episode.hpp>
+#include <wrench_balancing/sim/run_configuration.hpp>
+#include <wrench_balancing/sim/sweep.hpp>
 
 #include "command_registry.hpp"
 #include "json_util.hpp"
@@ -38,6 +41,7 @@ struct SeriesSpec {
 struct SeriesResult {
   SeriesSpec spec;
   int runs = 0, failures = 0, balanced = 0, not_executed = 0;
+  int redrawn = 0;  // draws whose start the planner may not plan from (see make_run)
   double mean_initial_force = 0, mean_final_force = 0, mean_initial_torque = 0,
          mean_final_torque = 0, mean_execution_time = 0, max_execution_time = 0,
          mean_plan_time_ms = 0;
@@ -45,8 +49,12 @@ struct SeriesResult {
   std::uint32_t base_seed = 0;
 };
 
-// One run's scenario: the paper's tray and settings, random objects and initial grasps.
-scenario::Scenario make_run(const SeriesSpec& spec, std::uint32_t seed) {
+// One run's scenario: the paper's tray and settings, random objects and initial grasps. A draw
+// whose start already loads an arm beyond the planner's bound (the Balancer's load_margin of
+// the arm's limit, as sim::initial_load_fraction predicts it from statics) is drawn again from
+// the same random stream and counted in `redrawn`: the Balancer refuses such a start before
+// anything moves (pipeline tests cover that refusal), so it measures nothing about balancing.
+scenario::Scenario make_run(const SeriesSpec& spec, std::uint32_t seed, int& redrawn) {
   scenario::Scenario s = scenario::load_scenario_string("tray: {}\n", "<reproduce>");
   s.name = spec.name;
   s.balancing.weights.alpha = spec.alpha;
@@ -67,18 +75,25 @@ scenario::Scenario make_run(const SeriesSpec& spec, std::uint32_t seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> ux(-0.10, 0.10), uy(-0.07, 0.07), um(0.04, 0.12),
       ug(-0.05, 0.05);
-  const int objects = 1 + static_cast<int>(rng() % 2);
-  for (int i = 0; i < objects; ++i) {
-    s.objects.push_back(model::PlacedObject::box(
-        "object" + std::to_string(i + 1), Vector2(ux(rng), uy(rng)), 0.05, 0.05, 0.06, um(rng)));
+  const std::array<model::ArmLoadLimits, 2> limits = sim::arm_load_limits(s);
+  const double bound = pipeline::BalancerOptions{}.load_margin;
+  for (;;) {
+    s.objects.clear();
+    const int objects = 1 + static_cast<int>(rng() % 2);
+    for (int i = 0; i < objects; ++i) {
+      s.objects.push_back(model::PlacedObject::box("object" + std::to_string(i + 1),
+                                                   Vector2(ux(rng), uy(rng)), 0.05, 0.05, 0.06,
+                                                   um(rng)));
+    }
+    std::array<scenario::GraspSpec, 2> grasps;
+    grasps[0].p = Vector2(-0.13, ug(rng));
+    grasps[0].theta = 0.0;
+    grasps[1].p = Vector2(0.13, ug(rng));
+    grasps[1].theta = kPi;
+    s.grasps.initial = grasps;
+    if (sim::initial_load_fraction(s, limits) <= bound) return s;
+    ++redrawn;
   }
-  std::array<scenario::GraspSpec, 2> grasps;
-  grasps[0].p = Vector2(-0.13, ug(rng));
-  grasps[0].theta = 0.0;
-  grasps[1].p = Vector2(0.13, ug(rng));
-  grasps[1].theta = kPi;
-  s.grasps.initial = grasps;
-  return s;
 }
 
 SeriesResult run_series(const SeriesSpec& spec, std::uint32_t base_seed, sim::Backend backend) {
@@ -89,7 +104,8 @@ SeriesResult run_series(const SeriesSpec& spec, std::uint32_t base_seed, sim::Ba
   options.stop_when_done = true;
   int executed = 0;
   for (int run = 0; run < spec.runs; ++run) {
-    const scenario::Scenario s = make_run(spec, base_seed + static_cast<std::uint32_t>(run));
+    const scenario::Scenario s =
+        make_run(spec, base_seed + static_cast<std::uint32_t>(run), out.redrawn);
     sim::EpisodeResult ep = sim::run_episode(s, options, backend);
     ++out.runs;
     const bool ok = !ep.dropped && !ep.requests.empty() &&
@@ -291,6 +307,7 @@ void run_reproduce(const ReproduceArguments& args) {
         unbalanced.push_back(u);
       }
       j["collisions"] = collisions;
+      j["redrawn"] = r.redrawn;
       j["dropped"] = dropped;
       j["runs_not_balanced"] = unbalanced;
       out.push_back(j);
@@ -333,6 +350,11 @@ void run_reproduce(const ReproduceArguments& args) {
   std::cout << "\nerrors are means of the measured |f_e|, |tau_e| before and after each run "
                "(runs that did not move count with their initial error);\nexec is the mean "
                "execution time of the runs that moved, with the YuMi's joint limits.\n";
+  int redrawn = 0;
+  for (const auto& r : results) redrawn += r.redrawn;
+  std::cout << redrawn
+            << " random starts were drawn again: they loaded an arm beyond the planner's bound "
+               "(95 % of its limit) before anything moved.\n";
   for (const auto& f : files) std::cout << "wrote " << f << "\n";
 }
 
