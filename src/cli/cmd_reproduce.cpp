@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include <wrench_balancing/scenario/scenario.hpp>
 #include <wrench_balancing/pipeline/balancer.hpp>
+#include <wrench_balancing/scenario/scenario.hpp>
 #include <wrench_balancing/sim/episode.hpp>
 #include <wrench_balancing/sim/run_configuration.hpp>
 #include <wrench_balancing/sim/sweep.hpp>
@@ -81,9 +81,8 @@ scenario::Scenario make_run(const SeriesSpec& spec, std::uint32_t seed, int& red
     s.objects.clear();
     const int objects = 1 + static_cast<int>(rng() % 2);
     for (int i = 0; i < objects; ++i) {
-      s.objects.push_back(model::PlacedObject::box("object" + std::to_string(i + 1),
-                                                   Vector2(ux(rng), uy(rng)), 0.05, 0.05, 0.06,
-                                                   um(rng)));
+      s.objects.push_back(model::PlacedObject::box(
+          "object" + std::to_string(i + 1), Vector2(ux(rng), uy(rng)), 0.05, 0.05, 0.06, um(rng)));
     }
     std::array<scenario::GraspSpec, 2> grasps;
     grasps[0].p = Vector2(-0.13, ug(rng));

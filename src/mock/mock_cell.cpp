@@ -36,6 +36,9 @@ struct MockCell::Impl {
     robot::JointVector qd;
     robot::JointVector q_ref;
     robot::JointVector qd_ref;
+    // A protective stop after a collision: the arm holds and refuses references from then on
+    // (a real controller needs an operator's reset).
+    bool stopped = false;
   };
   struct GripperSim {
     robot::GripperMode mode = robot::GripperMode::kHolding;
@@ -59,6 +62,10 @@ struct MockCell::Impl {
       if (!active()) return ReturnType::kError;
       const auto& chain = sim_.config.kinematics.chain(static_cast<planning::Arm>(i_));
       ArmSim& a = sim_.arms[idx(i_)];
+      if (a.stopped) {
+        ++sim_.rejected_references;
+        return ReturnType::kError;
+      }
       // within_limits() also refuses a reference without one value per joint.
       const bool feed_forward = c.velocity.size() != 0;
       if ((feed_forward && c.velocity.size() != chain.size()) || !chain.within_limits(c.position) ||
@@ -260,7 +267,9 @@ struct MockCell::Impl {
   // Collisions, measured with the physical gripper: each gripper's finger body and palm (the
   // footprint of model/gripper.hpp's geometry, the fingertips tip_beyond_tcp past the contact
   // point) against every object and against the other gripper. Counted once per contact episode;
-  // a collision does not stop the run (the report and the JSON say it happened).
+  // a collision puts every arm that is moving into a protective stop (it holds where it is and
+  // refuses references, so the Balancer aborts the move), as an industrial controller's
+  // collision detection does.
   void check_collisions() {
     std::array<std::array<model::Polygon2, 2>, 2> body;
     for (int i = 0; i < 2; ++i) {
@@ -285,6 +294,18 @@ struct MockCell::Impl {
                                             : "gripper " + std::to_string(gripper + 1) +
                                                   " touched object '" + object + "'") +
                                " at t = " + std::to_string(t) + " s";
+        for (int i = 0; i < 2; ++i) {
+          ArmSim& a = arms[idx(i)];
+          const bool involved = gripper < 0 || gripper == i;
+          const bool moving =
+              (a.q_ref - a.q).cwiseAbs().maxCoeff() > 1e-9 || a.qd.cwiseAbs().maxCoeff() > 1e-9;
+          if (involved && moving && !a.stopped) {
+            a.stopped = true;
+            a.q_ref = a.q;
+            a.qd_ref.setZero(a.q.size());
+            truth.last_collision += "; arm " + std::to_string(i + 1) + " stopped";
+          }
+        }
       }
       it->touching = now_touching;
     };

@@ -83,6 +83,46 @@ TEST(MockCell, PaperCellStartsOnItsGraspsWithTheLoadsOfItsStatics) {
   }
 }
 
+// A gripper driven into an object stops (a protective stop): the arm holds where it touched and
+// refuses further references; the collision says which arm stopped.
+TEST(MockCell, AnArmThatCollidesStopsAndRefusesReferences) {
+  backend::SimCellConfig config = backend::SimCellConfig::paper_cell();
+  // 2 cm in front of arm 1's fingertips (contact at (-0.13, 0), tips 6 mm further in).
+  config.objects.push_back(
+      model::PlacedObject::box("block", Vector2(-0.09, 0.0), 0.02, 0.02, 0.02, 0.05));
+  MockCell sim(config);
+  robot::Cell c = sim.cell();
+  activate_all(c);
+  ASSERT_EQ(sim.truth().collisions, 0);
+  ASSERT_EQ(c.grippers[0]->request_slide(5.0), ReturnType::kOk);  // loosen arm 1's grip
+  sim.advance_to(0.5);
+  // Slide arm 1 toward +x of the tray in 1 mm steps of its TCP, by IK.
+  const motion::CellKinematics& k = sim.kinematics();
+  robot::JointVector q = sim.joint_positions()[0];
+  bool refused = false;
+  for (int step = 1; step <= 30 && !refused; ++step) {
+    const planning::ContactWaypoint w{Vector2(-0.13 + 0.001 * step, 0.0), 0.0};
+    const motion::GraspIkResult ik =
+        backend::joints_at_grasp(k, planning::Arm::kFirst, w, config.X_BT, config.tray.thickness);
+    ASSERT_EQ(ik.status, Status::kOk);
+    robot::JointCommand cmd;
+    cmd.position = ik.q;
+    refused = c.arms[0]->write(cmd) != ReturnType::kOk;
+    sim.advance_to(sim.now() + 0.1);
+    q = sim.joint_positions()[0];
+  }
+  EXPECT_TRUE(refused) << "the arm never stopped";
+  EXPECT_EQ(sim.truth().collisions, 1);
+  EXPECT_NE(sim.truth().last_collision.find("arm 1 stopped"), std::string::npos)
+      << sim.truth().last_collision;
+  // Stopped where it touched: fingertips (6 mm past the contact) at the block's face, x = -0.10.
+  const double x_contact = sim.truth().contacts[0].p_T.x();
+  EXPECT_GT(x_contact + 0.006, -0.1005);
+  EXPECT_LT(x_contact + 0.006, -0.098);
+  sim.advance_to(sim.now() + 0.5);
+  EXPECT_LT((sim.joint_positions()[0] - q).cwiseAbs().maxCoeff(), 1e-9);  // and holds there
+}
+
 TEST(MockCell, AFingerOnAnObjectIsACollision) {
   // A 2 cm block right where arm 1's fingers pinch the tray (contact at (-0.13, 0), fingertips
   // 6 mm further in): one collision, named, counted once however long it lasts.
