@@ -39,7 +39,7 @@ struct PlanArguments {
   std::string ordering;  // overrides planning.ordering
   std::string measure = "size";
   double carried_force = 0.0;
-  double clearance = 0.0;
+  double clearance = 0.002;
   bool no_motion = false;
   std::string trajectory_csv;
   double sample_period = 0.004;  // EGM's 250 Hz

@@ -71,7 +71,10 @@ struct PlannerOptions {
   OrderingMode mode = OrderingMode::kLoadAware;
   PathMeasure measure = PathMeasure::kNodeCount;
   PathOptions path;                ///< obstacle policy and penalty of every query
-  double gripper_clearance = 0.0;  ///< the holding gripper's footprint grows by this [m]
+  /// The holding gripper's footprint grows by this [m]: the moving gripper's executed contacts
+  /// follow the planned ones only within the arm's tracking, as for objects
+  /// (StandardPlannerConfig::object_clearance).
+  double gripper_clearance = 0.002;
   /// How far from a grasp point its DMG node may be [m]; <= 0 means 1.5 x the DMG resolution.
   double grasp_search_distance = 0.0;
   /// Prepend the exact start grasp and append the exact target point p* to each contact path
