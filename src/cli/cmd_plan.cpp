@@ -2,8 +2,9 @@
 // (from --target1/--target2, or by solving Problem 1 for the scenario's load), runs Algorithm 1
 // and prints the plan as one JSON object (tray frame T, SI units). Optionally writes an SVG top
 // view (--svg) and the DMG itself as JSON (--export-dmg). Unless --no-motion, each arm's path
-// also becomes a YuMi joint trajectory (IK + timing, docs/motion.md): the JSON reports each arm's
-// duration, peak joint speeds and IK status, and --trajectory-csv writes the whole timed move.
+// also becomes a joint trajectory of the scenario's robot (IK + timing, docs/motion.md): the JSON
+// reports each arm's duration, peak joint speeds and IK status, and --trajectory-csv writes the
+// whole timed move.
 
 #include <chrono>
 #include <fstream>
@@ -431,7 +432,7 @@ void run_plan(const PlanArguments& args) {
                                 in_hand.order[1] == planning::Arm::kFirst ? 1 : 2});
     out["swapped_targets"] = in_hand.swapped_targets;
     out["grippers"] = grippers_json(planner, *plan);
-    // Joint trajectories: each arm's slide on the YuMi, then the execution plan.
+    // Joint trajectories: each arm's slide on the scenario's robot, then the execution plan.
     if (!args.no_motion) {
       for (std::size_t i = 0; i < 2; ++i) {
         out["grippers"][i]["motion"] = arm_motion_json(*plan, start, i);
@@ -477,7 +478,7 @@ void setup_plan(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--no-motion", args->no_motion,
-               "skip the YuMi joint trajectories (IK and timing) of the plan");
+               "skip the arms' joint trajectories (IK and timing) of the plan");
   app.add_option("--trajectory-csv", args->trajectory_csv,
                  "write both arms' joint references over the whole move to this CSV file");
   app.add_option("--sample-period", args->sample_period,
