@@ -129,7 +129,7 @@ PlanStart plan_start(const scenario::Scenario& sc, const sim::RunConfiguration& 
     const motion::GraspIkResult ik =
         backend::joints_at_grasp(config.cell.kinematics, static_cast<planning::Arm>(i),
                                  start.grasps[i], config.cell.X_BT, sc.tray.thickness);
-    start.reachable[i] = ik.status == Status::kOk;
+    start.reachable[i] = ik.ok();
     start.q[i] = ik.q;
   }
   return start;
@@ -145,7 +145,7 @@ Json arm_motion_json(const pipeline::BalancePlan& plan, const PlanStart& start, 
   }
   const bool moves = plan.paths[i].size() >= 2;
   j["status"] = std::string(to_string(m.status));
-  if (m.status != Status::kOk) {
+  if (!m.ok()) {
     j["message"] = m.message;
     if (m.ik_failure != motion::PathIkFailure::kNone) {
       j["ik_failure"] = std::string(to_string(m.ik_failure));
@@ -311,7 +311,7 @@ Json motion_json(const scenario::Scenario& sc, const sim::RunConfiguration& conf
                 ": the initial grasp is not reachable at this tray pose (no IK solution)";
     }
   }
-  if (message.empty() && plan.status != Status::kOk) {
+  if (message.empty() && !plan.ok()) {
     status = plan.status;
     message = plan.message;
   }
@@ -338,8 +338,8 @@ void write_outputs(const PlanArguments& args, const scenario::Scenario& sc,
       why = "no plan: " + in_hand.message;
     } else if (args.no_motion) {
       why = "--no-motion was given";
-    } else if (plan->status != Status::kOk || !start.reachable[0] || !start.reachable[1]) {
-      why = plan->status != Status::kOk ? plan->message : "an initial grasp is not reachable";
+    } else if (!plan->ok() || !start.reachable[0] || !start.reachable[1]) {
+      why = !plan->ok() ? plan->message : "an initial grasp is not reachable";
     }
     if (!why.empty()) throw UsageError("--trajectory-csv: no trajectory to write (" + why + ")");
     write_trajectory_csv(args.trajectory_csv, *plan, start, args.sample_period);

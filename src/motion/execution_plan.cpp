@@ -45,7 +45,7 @@ ExecutionPlan build_execution_plan(const std::vector<const ArmMotionResult*>& or
   for (std::size_t i = 0; i < order.size(); ++i) {
     const std::string field = "order[" + std::to_string(i) + "]";
     if (order[i] == nullptr) throw_invalid_argument(where, field, "null", "must point to a motion");
-    if (order[i]->status != Status::kOk) {
+    if (!order[i]->ok()) {
       throw_invalid_argument(where, field + ".status", to_string(order[i]->status),
                              "only successful motions can be executed");
     }

@@ -56,19 +56,19 @@ PathIkResult solve_path_ik(const IkSolver& solver, const std::vector<RigidTransf
     IkResult r = ik.solve(poses[k], q_prev);
     ++result.stats.solves;
     result.stats.iterations += r.iterations;
-    bool jumped = r.status == Status::kOk && check_jump &&
-                  max_joint_difference(r.q, q_prev) > options.max_joint_jump;
-    if (r.status != Status::kOk && !check_jump) {
+    bool jumped =
+        r.ok() && check_jump && max_joint_difference(r.q, q_prev) > options.max_joint_jump;
+    if (!r.ok() && !check_jump) {
       result.status = r.status;
       result.failure = PathIkFailure::kUnreachable;
       result.failed_index = k;
       return result;
     }
-    if (check_jump && (jumped || r.status != Status::kOk)) {
+    if (check_jump && (jumped || !r.ok())) {
       // Restart from seeds scattered around the previous solution; keep the closest solution.
       IkResult best = r;
-      double best_jump = r.status == Status::kOk ? max_joint_difference(r.q, q_prev)
-                                                 : std::numeric_limits<double>::infinity();
+      double best_jump =
+          r.ok() ? max_joint_difference(r.q, q_prev) : std::numeric_limits<double>::infinity();
       for (int t = 0; t < options.jump_retries && best_jump > options.max_joint_jump; ++t) {
         JointVector seed = q_prev;
         for (int i = 0; i < seed.size(); ++i) seed[i] += u(rng);
@@ -76,14 +76,14 @@ PathIkResult solve_path_ik(const IkSolver& solver, const std::vector<RigidTransf
         ++result.stats.solves;
         ++result.stats.jump_retries;
         result.stats.iterations += rr.iterations;
-        if (rr.status != Status::kOk) continue;
+        if (!rr.ok()) continue;
         const double jump = max_joint_difference(rr.q, q_prev);
         if (jump < best_jump) {
           best_jump = jump;
           best = rr;
         }
       }
-      if (best.status != Status::kOk) {
+      if (!best.ok()) {
         result.status = best.status;
         result.failure = PathIkFailure::kUnreachable;
         result.failed_index = k;

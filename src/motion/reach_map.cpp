@@ -82,7 +82,7 @@ ArmReach compute_arm_reach(const CellKinematics& kinematics, planning::Arm arm,
   theta.assign(n_nodes, 0.0);
   theta[start_node] = dmg.node(start_node).angles.nearest(start.theta);
   const IkResult r0 = local_solve(solver, pose_at(start_node, theta[start_node]), q_now, out);
-  if (r0.status != Status::kOk || max_joint_difference(r0.q, q_now) > options.max_joint_jump) {
+  if (!r0.ok() || max_joint_difference(r0.q, q_now) > options.max_joint_jump) {
     out.status = Status::kNoSolution;
     return out;
   }
@@ -118,7 +118,7 @@ ArmReach compute_arm_reach(const CellKinematics& kinematics, planning::Arm arm,
         const double angle = turning ? theta[a] + t * turn : th;
         const RigidTransform X = X_BT * grasp_pose_in_tray({p, angle}, tray_thickness, out.flip);
         const IkResult r = local_solve(solver, X, q, out);
-        reached = r.status == Status::kOk && max_joint_difference(r.q, q) <= options.max_joint_jump;
+        reached = r.ok() && max_joint_difference(r.q, q) <= options.max_joint_jump;
         if (reached) q = r.q;
       }
       if (!reached) continue;
@@ -153,7 +153,7 @@ bool turn_reachable(const CellKinematics& kinematics, planning::Arm arm, const p
     const RigidTransform X =
         reach.X_BT * grasp_pose_in_tray({dmg.node(node).p, angle}, tray_thickness, reach.flip);
     const IkResult r = solver.solve(X, q);
-    if (r.status != Status::kOk || max_joint_difference(r.q, q) > options.max_joint_jump) {
+    if (!r.ok() || max_joint_difference(r.q, q) > options.max_joint_jump) {
       return false;
     }
     q = r.q;

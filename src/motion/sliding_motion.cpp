@@ -28,7 +28,7 @@ GraspIkResult solve_grasp_ik(const CellKinematics& kinematics, planning::Arm arm
   double best_d = std::numeric_limits<double>::infinity();
   for (GraspFlip f : {GraspFlip::kUp, GraspFlip::kDown}) {
     const IkResult r = solver.solve(X_BT * grasp_pose_in_tray(w, tray_thickness, f), q_seed);
-    if (r.status != Status::kOk) continue;
+    if (!r.ok()) continue;
     const double d = max_joint_difference(r.q, q_seed);
     if (d < best_d) {
       best_d = d;
@@ -75,7 +75,7 @@ ArmMotionResult plan_sliding_motion(const CellKinematics& kinematics, planning::
   if (!out.starts_on_path) {
     const GraspIkResult g = solve_grasp_ik(kinematics, arm, out.contacts.front(), X_BT,
                                            tray_thickness, q_start, options.ik);
-    if (g.status != Status::kOk) {
+    if (!g.ok()) {
       out.status = g.status;
       out.ik_failure = PathIkFailure::kUnreachable;
       out.message = "no IK solution for the first contact (either way up)";
@@ -89,7 +89,7 @@ ArmMotionResult plan_sliding_motion(const CellKinematics& kinematics, planning::
   out.ik_stats = ik.stats;
   out.ik_failure = ik.failure;
   out.failed_contact = ik.failed_index;
-  if (ik.status != Status::kOk) {
+  if (!ik.ok()) {
     out.status = ik.status;
     out.message = "path IK failed at contact " + std::to_string(ik.failed_index) + " of " +
                   std::to_string(out.contacts.size()) + ": " + std::string(to_string(ik.failure));
@@ -107,7 +107,7 @@ ArmMotionResult plan_sliding_motion(const CellKinematics& kinematics, planning::
   TimingResult timing = time_parameterize(out.waypoints, lengths, limits, options.timing);
   out.check = timing.check;
   out.peak_joint_speed = timing.check.peak_velocity;
-  if (timing.status != Status::kOk) {
+  if (!timing.ok()) {
     out.status = timing.status;
     out.message = timing.status == Status::kLimitViolation
                       ? "trajectory violates a limit at t = " +

@@ -314,7 +314,7 @@ TrajectoryCheck check_trajectory(const JointTrajectory& trajectory, const JointL
     c.min_position_margin = std::min(c.min_position_margin, pm);
     const double slack = 1.0 + 1e-9;  // rounding only
     const bool bad = vr > slack || ar > slack || sr > slack || pm < 0.0 || !s.q.allFinite();
-    if (bad && c.status == Status::kOk) {
+    if (bad && c.ok()) {
       c.status = Status::kLimitViolation;
       c.first_violation_time = s.t;
     }
@@ -359,9 +359,9 @@ TimingResult time_parameterize(const std::vector<JointVector>& waypoints,
         TrajectoryBuilder::build(waypoints, sliding_lengths, limits, o, result.status);
     result.limit_margin = o.limit_margin;
     result.refinements = attempt;
-    if (result.status != Status::kOk) return result;
+    if (!result.ok()) return result;
     result.check = check_trajectory(result.trajectory, limits, o.max_sliding_speed, o.check_period);
-    if (result.check.status == Status::kOk) return result;
+    if (result.check.ok()) return result;
     const double worst =
         std::max(result.check.max_velocity_ratio, result.check.max_acceleration_ratio);
     const bool retimable = worst > 1.0 && result.check.min_position_margin >= 0.0;

@@ -753,7 +753,7 @@ MujocoCell::MujocoCell(const SimCellConfig& config, const MujocoOptions& options
     }
     const motion::GraspIkResult ik =
         backend::joints_at_grasp(config.kinematics, arm, grasp, config.X_BT, config.tray.thickness);
-    if (ik.status != Status::kOk) {
+    if (!ik.ok()) {
       throw_invalid_argument("SimCellConfig", "initial_grasps[" + std::to_string(i) + "]",
                              "unreachable", "no IK solution for this grasp at this tray pose");
     }

@@ -581,7 +581,7 @@ void Balancer::take_plan(std::unique_ptr<BalancePlan> plan, double wall_ms,
   }
   plan_ = std::move(plan);
   report_.plan_time_ms = wall_ms;
-  if (plan_ == nullptr || plan_->status != Status::kOk) {
+  if (plan_ == nullptr || !plan_->ok()) {
     log_.record(now, EventKind::kPlanRejected, "planner found no plan");
     finish(BalanceOutcome::kPlanRejected, "planner found no plan", now);
     return;
@@ -623,14 +623,13 @@ void Balancer::do_checking(Time now) {
       return;
     }
   }
-  if (plan.execution.status != Status::kOk || !motion::verify_one_arm_holds(plan.execution).ok) {
+  if (!plan.execution.ok() || !motion::verify_one_arm_holds(plan.execution).ok) {
     reject("execution plan does not keep one arm holding at all times");
     return;
   }
   for (const motion::ExecutionStep& s : plan.execution.steps) {
     if (s.kind != motion::StepKind::kFollowTrajectory) continue;
-    if (s.motion == nullptr || s.motion->status != Status::kOk ||
-        s.motion->check.status != Status::kOk) {
+    if (s.motion == nullptr || !s.motion->ok() || !s.motion->check.ok()) {
       reject("a trajectory failed IK or its limit check");
       return;
     }

@@ -378,7 +378,7 @@ std::unique_ptr<BalancePlan> StandardPlanner::plan(const PlanRequest& request) {
       } catch (const std::invalid_argument& e) {  // bad input only: other errors are bugs
         return fail(Status::kInvalidInput, std::string("motion: ") + e.what());
       }
-      if (m.status == Status::kOk) order.push_back(&m);
+      if (m.ok()) order.push_back(&m);
     }
     plan->motion_ms += ms_since(t0);
     // Each arm's motion is planned even when the other's failed (they are independent: the
@@ -392,7 +392,7 @@ std::unique_ptr<BalancePlan> StandardPlanner::plan(const PlanRequest& request) {
     for (int n = 0; n < 2; ++n) {
       const int arm = plan->order[k(n)];
       const motion::ArmMotionResult& m = plan->motions[k(arm)];
-      if (m.status == Status::kOk) continue;
+      if (m.ok()) continue;
       all_ok = false;
       if (refused >= 0 || reach_[k(arm)] == nullptr) continue;
       const bool part_way = m.ik_failure == motion::PathIkFailure::kUnreachable ||
@@ -418,7 +418,7 @@ std::unique_ptr<BalancePlan> StandardPlanner::plan(const PlanRequest& request) {
       for (int n = 0; n < 2; ++n) {
         const int arm = plan->order[k(n)];
         const motion::ArmMotionResult& m = plan->motions[k(arm)];
-        if (m.status != Status::kOk) {
+        if (!m.ok()) {
           return fail(m.status, "motion of arm " + std::to_string(arm + 1) + ": " + m.message);
         }
       }

@@ -55,7 +55,7 @@ RequestRecord request_record(const pipeline::Balancer& balancer) {
   if (const pipeline::BalancePlan* plan = balancer.last_plan()) {
     record.plan_message = plan->message;
     record.plan_status = plan->status;
-    if (plan->status == Status::kOk) {
+    if (plan->ok()) {
       record.paths = plan->paths;
       record.order = plan->order;
       record.predicted_peak_force = std::max(plan->peak_force[0], plan->peak_force[1]);

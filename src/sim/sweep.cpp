@@ -130,7 +130,7 @@ scenario::Scenario sweep_scenario(std::uint32_t seed) {
                                         grasps[static_cast<std::size_t>(i)].theta};
       reach =
           backend::joints_at_grasp(yumi, static_cast<planning::Arm>(i), w, X_BT, s.tray.thickness)
-              .status == Status::kOk;
+              .ok();
     }
     if (reach) return s;
   }

@@ -11,7 +11,14 @@
 #include <wrench_balancing/estimation/ft_preprocessing.hpp>
 #include <wrench_balancing/model/grasp_statics.hpp>
 #include <wrench_balancing/model/wrench_model.hpp>
+#include <wrench_balancing/motion/execution_plan.hpp>
+#include <wrench_balancing/motion/ik.hpp>
+#include <wrench_balancing/motion/path_ik.hpp>
+#include <wrench_balancing/motion/reach_map.hpp>
+#include <wrench_balancing/motion/sliding_motion.hpp>
+#include <wrench_balancing/motion/trajectory.hpp>
 #include <wrench_balancing/optimization/balancing_solver.hpp>
+#include <wrench_balancing/pipeline/balance_planner.hpp>
 #include <wrench_balancing/planning/in_hand_planner.hpp>
 #include <wrench_balancing/planning/shortest_path.hpp>
 #include <wrench_balancing/planning/targets.hpp>
@@ -35,14 +42,16 @@ TEST(StatusOk, TrueForKOkOnly) {
 }
 
 // Every struct with a `Status status` field answers ok() from that field, and from nothing else.
+// A default-constructed result is not ok, except where kOk is the documented default (a
+// TrajectoryCheck starts clean and records the first violation).
 template <typename Result>
-void expect_ok_follows_status(const char* name) {
+void expect_ok_follows_status(const char* name, bool default_ok = false) {
   for (const Status s : kAllStatuses) {
     Result r{};
     r.status = s;
     EXPECT_EQ(r.ok(), s == Status::kOk) << name << " with " << to_string(s);
   }
-  EXPECT_FALSE(Result{}.ok()) << name << ": a default-constructed result must not be ok";
+  EXPECT_EQ(Result{}.ok(), default_ok) << name << ": the default-constructed result's ok()";
 }
 
 TEST(StatusOk, EveryResultStructAgreesWithItsStatus) {
@@ -52,6 +61,15 @@ TEST(StatusOk, EveryResultStructAgreesWithItsStatus) {
   expect_ok_follows_status<planning::DmgPath>("DmgPath");
   expect_ok_follows_status<planning::NodeGrasp>("NodeGrasp");
   expect_ok_follows_status<planning::InHandPlan>("InHandPlan");
+  expect_ok_follows_status<motion::TrajectoryCheck>("TrajectoryCheck", true);
+  expect_ok_follows_status<motion::TimingResult>("TimingResult");
+  expect_ok_follows_status<motion::IkResult>("IkResult");
+  expect_ok_follows_status<motion::PathIkResult>("PathIkResult");
+  expect_ok_follows_status<motion::ExecutionPlan>("ExecutionPlan");
+  expect_ok_follows_status<motion::ArmMotionResult>("ArmMotionResult");
+  expect_ok_follows_status<motion::GraspIkResult>("GraspIkResult");
+  expect_ok_follows_status<motion::ArmReach>("ArmReach");
+  expect_ok_follows_status<pipeline::BalancePlan>("BalancePlan");
 }
 
 TEST(StatusOk, FinerEnumsAnswerThroughToStatus) {
@@ -85,6 +103,9 @@ TEST(StatusOk, ResultsStayAggregates) {
   const planning::NodeGrasp g{Status::kDegenerate, 3, 0.5, 0.01};
   EXPECT_FALSE(g.ok());
   EXPECT_EQ(g.node, 3u);
+  const motion::GraspIkResult ik{Status::kOk, JointVector::Zero(6), motion::GraspFlip::kDown};
+  EXPECT_TRUE(ik.ok());
+  EXPECT_EQ(ik.q.size(), 6);
 }
 
 }  // namespace

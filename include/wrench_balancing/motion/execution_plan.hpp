@@ -56,6 +56,7 @@ struct ExecutionPlan {
   double duration = 0.0;    ///< [s]
   double hold_force = 0.0;  ///< [N]
 
+  [[nodiscard]] bool ok() const noexcept { return wrench_balancing::ok(status); }
   /// True when `arm` is static with the hold force at time t (between or outside its steps).
   bool holding(planning::Arm arm, double t) const noexcept;
 };

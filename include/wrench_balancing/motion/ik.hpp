@@ -43,6 +43,7 @@ struct IkOptions {
 /// Result of one IK solve. q is meaningful only when status == kOk.
 struct IkResult {
   Status status = Status::kNoSolution;  ///< kOk, kNoSolution (attempts exhausted), kInvalidInput
+  [[nodiscard]] bool ok() const noexcept { return wrench_balancing::ok(status); }
   JointVector q;  ///< joint positions [rad], within limits (one per joint of the chain)
   double position_error = 0.0;  ///< [m] at q (or at the best point found)
   double rotation_error = 0.0;  ///< [rad]

@@ -64,6 +64,8 @@ struct PathIkResult {
   std::size_t failed_index = 0;  ///< the pose that failed (when status != kOk)
   std::vector<JointVector> q;    ///< one joint vector per pose [rad]
   PathIkStats stats;
+
+  [[nodiscard]] bool ok() const noexcept { return wrench_balancing::ok(status); }
 };
 
 /// Largest absolute joint difference max_i |a_i - b_i| [rad]; infinite when the sizes differ.

@@ -67,7 +67,7 @@ struct ArmReach {
   int ik_solves = 0;                                 ///< IK calls of the flood
   int ik_iterations = 0;                             ///< Newton iterations over those calls
 
-  bool ok() const noexcept { return status == Status::kOk; }
+  [[nodiscard]] bool ok() const noexcept { return wrench_balancing::ok(status); }
 };
 
 /// The flood of the file comment for `arm`, whose joints are `q_now` and whose gripper holds

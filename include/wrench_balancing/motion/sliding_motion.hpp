@@ -51,6 +51,8 @@ struct ArmMotionResult {
   JointVector peak_joint_speed;        ///< per joint max |qd| [rad/s]
   PathIkStats ik_stats;
   TrajectoryCheck check;  ///< every-sample limit verification
+
+  [[nodiscard]] bool ok() const noexcept { return wrench_balancing::ok(status); }
 };
 
 /// Result of solve_grasp_ik().
@@ -58,6 +60,8 @@ struct GraspIkResult {
   Status status = Status::kNoSolution;
   JointVector q;  ///< one value per joint of the arm
   GraspFlip flip = GraspFlip::kUp;
+
+  [[nodiscard]] bool ok() const noexcept { return wrench_balancing::ok(status); }
 };
 
 /// IK of one grasp (contact waypoint on the tray at X_BT) trying both flips; returns the

@@ -127,7 +127,8 @@ class JointTrajectory {
 
 /// Outcome of check_trajectory(): the worst sample against each limit (ratios <= 1 are within).
 struct TrajectoryCheck {
-  Status status = Status::kOk;          ///< kOk or kLimitViolation
+  Status status = Status::kOk;  ///< kOk or kLimitViolation
+  [[nodiscard]] bool ok() const noexcept { return wrench_balancing::ok(status); }
   std::size_t samples = 0;              ///< samples checked
   double max_velocity_ratio = 0.0;      ///< max over samples and joints of |qd_j| / v_j
   double max_acceleration_ratio = 0.0;  ///< max of |qdd_j| / a_j
@@ -146,6 +147,7 @@ TrajectoryCheck check_trajectory(const JointTrajectory& trajectory, const JointL
 /// Result of time_parameterize(). trajectory is meaningful only when status == kOk.
 struct TimingResult {
   Status status = Status::kInvalidInput;  ///< kOk, kLimitViolation (a sample), kInfeasible
+  [[nodiscard]] bool ok() const noexcept { return wrench_balancing::ok(status); }
   JointTrajectory trajectory;
   TrajectoryCheck check;      ///< every-sample verification against the full limits
   double limit_margin = 0.0;  ///< the margin finally planned with

@@ -78,6 +78,8 @@ struct BalancePlan {
   /// it otherwise, whatever the planner's obstacle policy.
   std::size_t obstacle_crossings = 0;
   std::size_t blocked_turns = 0;
+
+  [[nodiscard]] bool ok() const noexcept { return wrench_balancing::ok(status); }
 };
 
 class BalancePlanner {
