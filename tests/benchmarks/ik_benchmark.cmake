@@ -12,3 +12,14 @@ if(orocos_kdl_FOUND)
 else()
   message(STATUS "ik_benchmark: orocos KDL not found, peer benchmarks skipped")
 endif()
+# The UR5e arm of examples/robots/dual_ur5e.urdf beside the YuMi's: optional, compiled in only
+# when the URDF loader is built (WRENCH_BALANCING_BUILD_URDF).
+if(WRENCH_BALANCING_BUILD_URDF AND TARGET wrench_balancing::urdf)
+  target_link_libraries(${WRENCH_BALANCING_BENCHMARK_TARGET} PRIVATE wrench_balancing::urdf)
+  target_compile_definitions(${WRENCH_BALANCING_BENCHMARK_TARGET} PRIVATE
+    WRENCH_BALANCING_HAVE_URDF=1
+    WRENCH_BALANCING_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/examples/robots")
+  message(STATUS "ik_benchmark: the UR5e of examples/robots/dual_ur5e.urdf beside the YuMi")
+else()
+  message(STATUS "ik_benchmark: the URDF loader is not built, UR5e benchmarks skipped")
+endif()

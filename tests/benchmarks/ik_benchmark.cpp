@@ -1,21 +1,38 @@
-// YuMi arm IK (motion/ik.hpp) cold and warm along a contact path, FK + Jacobian, and KDL's
+// Arm IK (motion/ik.hpp) cold and warm along a contact path, FK + Jacobian, and KDL's
 // ChainIkSolverPos_NR_JL / ChainFkSolverPos_recursive / ChainJntToJacSolver on the same chain
-// and the same targets when KDL is installed.
+// and the same targets when KDL is installed. Robots: the YuMi's right arm (motion::YumiModel),
+// and, when the URDF loader is built, the right UR5e of examples/robots/dual_ur5e.urdf loaded
+// with urdf::load_cell_kinematics (rows named .../yumi and .../ur5e).
 //
-// Cold: 10 000 targets = FK of uniformly random joint vectors within the limits (right arm),
-// every solve starts from q = 0. Success = the solver says so AND our FK check confirms
-// |position error| <= 1e-5 m and |rotation error| <= 1e-5 rad within the joint limits.
-// Warm: a 0.16 m slide along the tray's short edge at 1 mm resolution, each waypoint seeded by
-// the previous solution (what the path IK does); the path IK row adds jump checks and the FK
-// verification.
+// Cold: 10 000 targets = FK of uniformly random joint vectors within the limits (arm 1), every
+// solve starts from the arm's preferred posture (ArmKinematics::preferred_posture(): home, or
+// the middle of the ranges; for the UR5e q = 0, the stretched arm). Success = the solver says
+// so AND our FK check confirms |position error| <= 1e-5 m and |rotation error| <= 1e-5 rad
+// within the joint limits. median_us / p99_us: per-solve wall time over the 10 000 solves.
+// Warm: a 0.16 m slide along the tray's short edge (the -x one, arm 1's) at 1 mm resolution,
+// each waypoint seeded by the previous solution (what the path IK does); the path IK row adds
+// jump checks and the FK verification. Tray: motion::default_tray_pose() for the YuMi, the
+// cell file's (0, 0, 0.30) m for the UR5e.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
 #include <random>
+#include <stdexcept>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include <wrench_balancing/motion/ik.hpp>
 #include <wrench_balancing/motion/path_ik.hpp>
 #include <wrench_balancing/motion/sliding_motion.hpp>
+#include <wrench_balancing/motion/yumi_model.hpp>
+
+#ifdef WRENCH_BALANCING_HAVE_URDF
+#include <wrench_balancing/urdf/urdf_chain.hpp>
+#endif
 
 #ifdef WRENCH_BALANCING_HAVE_KDL
 #include <kdl/chain.hpp>
@@ -32,64 +49,105 @@ using namespace wrench_balancing::motion;
 
 constexpr int kColdPoses = 10000;
 
-const YumiModel& model() {
-  static const YumiModel m;
-  return m;
-}
-const ArmChain& chain() { return model().chain(YumiSide::kRight); }
-
-const std::vector<RigidTransform>& cold_targets() {
-  static const std::vector<RigidTransform> targets = [] {
-    const IkSolver ik(chain());
-    std::mt19937 rng(12345);
-    std::vector<RigidTransform> t;
-    t.reserve(kColdPoses);
-    for (int i = 0; i < kColdPoses; ++i)
-      t.push_back(chain().tip_pose(ik.random_configuration(rng)));
-    return t;
-  }();
-  return targets;
-}
+enum class RobotId { kYumi, kUr5e };
 
 struct WarmPath {
   std::vector<RigidTransform> poses;
-  JointVector q0(kYumiJoints);
+  JointVector q0;
 };
-const WarmPath& warm_path() {
-  static const WarmPath path = [] {
-    WarmPath p;
+
+// One arm (arm 1 of its cell) with its benchmark targets.
+struct Robot {
+  CellKinematics cell;
+  RigidTransform X_BT = RigidTransform::Identity();
+  std::vector<RigidTransform> cold_targets;
+  WarmPath warm;
+
+  const ArmKinematics& arm() const { return cell.arm(planning::Arm::kFirst); }
+  const ArmChain& chain() const { return arm().chain; }
+  JointVector seed() const { return arm().preferred_posture(); }
+
+  Robot(CellKinematics c, const RigidTransform& tray) : cell(std::move(c)), X_BT(tray) {
+    const IkSolver ik(chain());
+    std::mt19937 rng(12345);
+    cold_targets.reserve(kColdPoses);
+    for (int i = 0; i < kColdPoses; ++i)
+      cold_targets.push_back(chain().tip_pose(ik.random_configuration(rng)));
     const planning::ContactPath contact{{Vector2(-0.14, -0.08), 0.0}, {Vector2(-0.14, 0.08), 0.0}};
     ContactInterpolation res;
     res.max_step = 0.001;
-    const RigidTransform X_BT = default_tray_pose();
-    const GraspIkResult g = solve_grasp_ik(model(), planning::Arm::kFirst, contact.front(), X_BT,
-                                           0.002, JointVector::Zero());
-    p.q0 = g.q;
-    p.poses = gripper_poses(interpolate_contact_path(contact, res), X_BT, 0.002, g.flip);
-    return p;
-  }();
-  return path;
+    const GraspIkResult g =
+        solve_grasp_ik(cell, planning::Arm::kFirst, contact.front(), X_BT, 0.002, seed());
+    if (!g.ok()) throw std::runtime_error(cell.name + ": the warm path's first grasp has no IK");
+    warm.q0 = g.q;
+    warm.poses = gripper_poses(interpolate_contact_path(contact, res), X_BT, 0.002, g.flip);
+  }
+};
+
+#ifdef WRENCH_BALANCING_HAVE_URDF
+CellKinematics ur5e_cell() {
+  std::array<urdf::ArmSpec, 2> arms;
+  for (std::size_t i = 0; i < 2; ++i) {
+    const std::string prefix = i == 0 ? "right_" : "left_";
+    arms[i].name = i == 0 ? "right" : "left";
+    arms[i].tip_link = prefix + "gripper_tcp";
+    arms[i].options.sensor = urdf::FrameSpec{prefix + "ft_sensor", RigidTransform::Identity()};
+  }
+  return urdf::load_cell_kinematics(WRENCH_BALANCING_ROBOTS_DIR "/dual_ur5e.urdf", "world", arms);
+}
+#endif
+
+const Robot& robot(RobotId id) {
+  if (id == RobotId::kYumi) {
+    static const Robot yumi(yumi_kinematics(), default_tray_pose());
+    return yumi;
+  }
+#ifdef WRENCH_BALANCING_HAVE_URDF
+  static const Robot ur5e(ur5e_cell(), RigidTransform(Eigen::Translation3d(0, 0, 0.30)));
+  return ur5e;
+#else
+  throw std::logic_error("the UR5e needs the URDF loader");
+#endif
 }
 
-bool verified(const RigidTransform& X, const JointVector& q) {
-  const Vector6 e = pose_error(X, chain().tip_pose(q));
+bool verified(const Robot& rb, const RigidTransform& X, const JointVector& q) {
+  const Vector6 e = pose_error(X, rb.chain().tip_pose(q));
   return e.head<3>().norm() <= 1e-5 && e.tail<3>().norm() <= 1e-5 &&
-         chain().within_limits(q, 1e-12);
+         rb.chain().within_limits(q, 1e-12);
 }
 
-void BM_IkCold(benchmark::State& state) {
-  const auto& targets = cold_targets();
-  const IkSolver ik(chain());
+// Median and 99th percentile of per-solve times [us] as counters.
+void time_counters(benchmark::State& state, std::vector<double>& us) {
+  if (us.empty()) return;
+  std::sort(us.begin(), us.end());
+  auto at = [&](double f) {
+    return us[std::min(us.size() - 1,
+                       static_cast<std::size_t>(f * static_cast<double>(us.size())))];
+  };
+  state.counters["median_us"] = at(0.5);
+  state.counters["p99_us"] = at(0.99);
+}
+
+void BM_IkCold(benchmark::State& state, RobotId id) {
+  const Robot& rb = robot(id);
+  const auto& targets = rb.cold_targets;
+  const IkSolver ik(rb.chain());
+  const JointVector seed = rb.seed();
+  std::vector<double> us;
+  us.reserve(targets.size());
   std::size_t i = 0;
   double ok = 0;
   double attempts = 0;
   double n = 0;
   for (auto _ : state) {
     const RigidTransform& X = targets[i];
-    const IkResult r = ik.solve(X, JointVector::Zero());
+    const auto t0 = std::chrono::steady_clock::now();
+    const IkResult r = ik.solve(X, seed);
     benchmark::DoNotOptimize(r);
+    const auto t1 = std::chrono::steady_clock::now();
     state.PauseTiming();
-    ok += (r.status == Status::kOk && verified(X, r.q)) ? 1 : 0;
+    us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+    ok += (r.ok() && verified(rb, X, r.q)) ? 1 : 0;
     attempts += r.attempts;
     n += 1;
     i = (i + 1) % targets.size();
@@ -97,12 +155,21 @@ void BM_IkCold(benchmark::State& state) {
   }
   state.counters["success_%"] = 100.0 * ok / n;
   state.counters["attempts"] = attempts / n;
+  time_counters(state, us);
 }
-BENCHMARK(BM_IkCold)->Iterations(kColdPoses)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_IkCold, yumi, RobotId::kYumi)
+    ->Iterations(kColdPoses)
+    ->Unit(benchmark::kMicrosecond);
+#ifdef WRENCH_BALANCING_HAVE_URDF
+BENCHMARK_CAPTURE(BM_IkCold, ur5e, RobotId::kUr5e)
+    ->Iterations(kColdPoses)
+    ->Unit(benchmark::kMicrosecond);
+#endif
 
-void BM_IkWarmAlongPath(benchmark::State& state) {
-  const WarmPath& p = warm_path();
-  const IkSolver ik(chain());
+void BM_IkWarmAlongPath(benchmark::State& state, RobotId id) {
+  const Robot& rb = robot(id);
+  const WarmPath& p = rb.warm;
+  const IkSolver ik(rb.chain());
   JointVector q = p.q0;
   std::size_t i = 0;
   double ok = 0;
@@ -111,7 +178,7 @@ void BM_IkWarmAlongPath(benchmark::State& state) {
     const IkResult r = ik.solve(p.poses[i], q);
     benchmark::DoNotOptimize(r);
     q = r.q;
-    ok += r.status == Status::kOk ? 1 : 0;
+    ok += r.ok() ? 1 : 0;
     n += 1;
     if (++i == p.poses.size()) {
       i = 0;
@@ -120,26 +187,34 @@ void BM_IkWarmAlongPath(benchmark::State& state) {
   }
   state.counters["success_%"] = 100.0 * ok / n;
 }
-BENCHMARK(BM_IkWarmAlongPath)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_IkWarmAlongPath, yumi, RobotId::kYumi)->Unit(benchmark::kMicrosecond);
+#ifdef WRENCH_BALANCING_HAVE_URDF
+BENCHMARK_CAPTURE(BM_IkWarmAlongPath, ur5e, RobotId::kUr5e)->Unit(benchmark::kMicrosecond);
+#endif
 
-void BM_PathIkWithJumpChecks(benchmark::State& state) {
-  const WarmPath& p = warm_path();
-  const IkSolver ik(chain());
+void BM_PathIkWithJumpChecks(benchmark::State& state, RobotId id) {
+  const Robot& rb = robot(id);
+  const WarmPath& p = rb.warm;
+  const IkSolver ik(rb.chain());
   double max_jump = 0;
   for (auto _ : state) {
     const PathIkResult r = solve_path_ik(ik, p.poses, p.q0, {}, true);
     benchmark::DoNotOptimize(r);
     max_jump = r.stats.max_jump;
-    if (r.status != Status::kOk) state.SkipWithError("path IK failed");
+    if (!r.ok()) state.SkipWithError("path IK failed");
   }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(p.poses.size()));
   state.counters["waypoints"] = static_cast<double>(p.poses.size());
   state.counters["max_jump_rad"] = max_jump;
 }
-BENCHMARK(BM_PathIkWithJumpChecks)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_PathIkWithJumpChecks, yumi, RobotId::kYumi)->Unit(benchmark::kMicrosecond);
+#ifdef WRENCH_BALANCING_HAVE_URDF
+BENCHMARK_CAPTURE(BM_PathIkWithJumpChecks, ur5e, RobotId::kUr5e)->Unit(benchmark::kMicrosecond);
+#endif
 
-void BM_FkAndJacobian(benchmark::State& state) {
-  const IkSolver ik(chain());
+void BM_FkAndJacobian(benchmark::State& state, RobotId id) {
+  const Robot& rb = robot(id);
+  const IkSolver ik(rb.chain());
   std::mt19937 rng(1);
   std::vector<JointVector> qs(1024);
   for (auto& q : qs) q = ik.random_configuration(rng);
@@ -147,12 +222,15 @@ void BM_FkAndJacobian(benchmark::State& state) {
   ArmChain::Jacobian J;
   std::size_t i = 0;
   for (auto _ : state) {
-    chain().pose_and_jacobian(qs[i++ & 1023], X, J);
+    rb.chain().pose_and_jacobian(qs[i++ & 1023], X, J);
     benchmark::DoNotOptimize(X);
     benchmark::DoNotOptimize(J);
   }
 }
-BENCHMARK(BM_FkAndJacobian);
+BENCHMARK_CAPTURE(BM_FkAndJacobian, yumi, RobotId::kYumi);
+#ifdef WRENCH_BALANCING_HAVE_URDF
+BENCHMARK_CAPTURE(BM_FkAndJacobian, ur5e, RobotId::kUr5e);
+#endif
 
 #ifdef WRENCH_BALANCING_HAVE_KDL
 
@@ -167,58 +245,71 @@ KDL::Frame to_kdl(const RigidTransform& X) {
 // last one ending at the TCP.
 struct KdlArm {
   KDL::Chain chain;
-  KDL::JntArray q_min{7}, q_max{7};
-  KdlArm() {
-    const auto& joints = chain_joints();
+  unsigned n;
+  KDL::JntArray q_min, q_max;
+  explicit KdlArm(const ArmChain& ours)
+      : n(static_cast<unsigned>(ours.size())), q_min(n), q_max(n) {
+    const auto& joints = ours.joints();
     chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None), to_kdl(joints[0].origin)));
-    for (std::size_t i = 0; i < 7; ++i) {
-      const RigidTransform f_tip = i + 1 < 7 ? joints[i + 1].origin : ::chain().tip_transform();
+    for (std::size_t i = 0; i < n; ++i) {
+      const RigidTransform f_tip = i + 1 < n ? joints[i + 1].origin : ours.tip_transform();
       chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ), to_kdl(f_tip)));
       q_min(static_cast<unsigned>(i)) = joints[i].lower;
       q_max(static_cast<unsigned>(i)) = joints[i].upper;
     }
   }
-  static const std::array<RevoluteJoint, 7>& chain_joints() { return ::chain().joints(); }
 };
 
 JointVector from_kdl(const KDL::JntArray& q) {
-  JointVector v(kYumiJoints);
-  for (int i = 0; i < 7; ++i) v[i] = q(static_cast<unsigned>(i));
+  JointVector v(static_cast<Eigen::Index>(q.rows()));
+  for (unsigned i = 0; i < q.rows(); ++i) v[i] = q(i);
   return v;
 }
+void to_kdl(const JointVector& v, KDL::JntArray& q) {
+  for (unsigned i = 0; i < q.rows(); ++i) q(i) = v[i];
+}
 
-void BM_KdlNrJlCold(benchmark::State& state) {
-  const KdlArm arm;
+void BM_KdlNrJlCold(benchmark::State& state, RobotId id) {
+  const Robot& rb = robot(id);
+  const KdlArm arm(rb.chain());
   KDL::ChainFkSolverPos_recursive fk(arm.chain);
   KDL::ChainIkSolverVel_pinv vel(arm.chain);
   KDL::ChainIkSolverPos_NR_JL ik(arm.chain, arm.q_min, arm.q_max, fk, vel, 100, 1e-5);
-  const auto& targets = cold_targets();
-  KDL::JntArray seed(7), out(7);
+  const auto& targets = rb.cold_targets;
+  KDL::JntArray seed(arm.n), out(arm.n);
   std::size_t i = 0;
   double ok = 0;
   double n = 0;
   for (auto _ : state) {
-    seed.data.setZero();
+    to_kdl(rb.seed(), seed);
     const int rc = ik.CartToJnt(seed, to_kdl(targets[i]), out);
     benchmark::DoNotOptimize(rc);
     state.PauseTiming();
-    ok += (rc >= 0 && verified(targets[i], from_kdl(out))) ? 1 : 0;
+    ok += (rc >= 0 && verified(rb, targets[i], from_kdl(out))) ? 1 : 0;
     n += 1;
     i = (i + 1) % targets.size();
     state.ResumeTiming();
   }
   state.counters["success_%"] = 100.0 * ok / n;
 }
-BENCHMARK(BM_KdlNrJlCold)->Iterations(kColdPoses)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_KdlNrJlCold, yumi, RobotId::kYumi)
+    ->Iterations(kColdPoses)
+    ->Unit(benchmark::kMicrosecond);
+#ifdef WRENCH_BALANCING_HAVE_URDF
+BENCHMARK_CAPTURE(BM_KdlNrJlCold, ur5e, RobotId::kUr5e)
+    ->Iterations(kColdPoses)
+    ->Unit(benchmark::kMicrosecond);
+#endif
 
-void BM_KdlNrJlWarmAlongPath(benchmark::State& state) {
-  const KdlArm arm;
+void BM_KdlNrJlWarmAlongPath(benchmark::State& state, RobotId id) {
+  const Robot& rb = robot(id);
+  const KdlArm arm(rb.chain());
   KDL::ChainFkSolverPos_recursive fk(arm.chain);
   KDL::ChainIkSolverVel_pinv vel(arm.chain);
   KDL::ChainIkSolverPos_NR_JL ik(arm.chain, arm.q_min, arm.q_max, fk, vel, 100, 1e-5);
-  const WarmPath& p = warm_path();
-  KDL::JntArray q(7), out(7);
-  for (int j = 0; j < 7; ++j) q(static_cast<unsigned>(j)) = p.q0[j];
+  const WarmPath& p = rb.warm;
+  KDL::JntArray q(arm.n), out(arm.n);
+  to_kdl(p.q0, q);
   std::size_t i = 0;
   double ok = 0;
   double n = 0;
@@ -230,26 +321,27 @@ void BM_KdlNrJlWarmAlongPath(benchmark::State& state) {
     q = out;
     if (++i == p.poses.size()) {
       i = 0;
-      for (int j = 0; j < 7; ++j) q(static_cast<unsigned>(j)) = p.q0[j];
+      to_kdl(p.q0, q);
     }
   }
   state.counters["success_%"] = 100.0 * ok / n;
 }
-BENCHMARK(BM_KdlNrJlWarmAlongPath)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_KdlNrJlWarmAlongPath, yumi, RobotId::kYumi)->Unit(benchmark::kMicrosecond);
+#ifdef WRENCH_BALANCING_HAVE_URDF
+BENCHMARK_CAPTURE(BM_KdlNrJlWarmAlongPath, ur5e, RobotId::kUr5e)->Unit(benchmark::kMicrosecond);
+#endif
 
-void BM_KdlFkAndJacobian(benchmark::State& state) {
-  const KdlArm arm;
+void BM_KdlFkAndJacobian(benchmark::State& state, RobotId id) {
+  const Robot& rb = robot(id);
+  const KdlArm arm(rb.chain());
   KDL::ChainFkSolverPos_recursive fk(arm.chain);
   KDL::ChainJntToJacSolver jac(arm.chain);
-  const IkSolver ik(chain());
+  const IkSolver ik(rb.chain());
   std::mt19937 rng(1);
-  std::vector<KDL::JntArray> qs(1024, KDL::JntArray(7));
-  for (auto& q : qs) {
-    const JointVector v = ik.random_configuration(rng);
-    for (int j = 0; j < 7; ++j) q(static_cast<unsigned>(j)) = v[j];
-  }
+  std::vector<KDL::JntArray> qs(1024, KDL::JntArray(arm.n));
+  for (auto& q : qs) to_kdl(ik.random_configuration(rng), q);
   KDL::Frame X;
-  KDL::Jacobian J(7);
+  KDL::Jacobian J(arm.n);
   std::size_t i = 0;
   for (auto _ : state) {
     const KDL::JntArray& q = qs[i++ & 1023];
@@ -259,22 +351,26 @@ void BM_KdlFkAndJacobian(benchmark::State& state) {
     benchmark::DoNotOptimize(J);
   }
 }
-BENCHMARK(BM_KdlFkAndJacobian);
+BENCHMARK_CAPTURE(BM_KdlFkAndJacobian, yumi, RobotId::kYumi);
+#ifdef WRENCH_BALANCING_HAVE_URDF
+BENCHMARK_CAPTURE(BM_KdlFkAndJacobian, ur5e, RobotId::kUr5e);
+#endif
 
 // Sanity: KDL's FK of the same chain equals ours (the comparison is on the same kinematics).
-void BM_KdlChainMatchesOurs(benchmark::State& state) {
-  const KdlArm arm;
+void BM_KdlChainMatchesOurs(benchmark::State& state, RobotId id) {
+  const Robot& rb = robot(id);
+  const KdlArm arm(rb.chain());
   KDL::ChainFkSolverPos_recursive fk(arm.chain);
-  const IkSolver ik(chain());
+  const IkSolver ik(rb.chain());
   std::mt19937 rng(9);
   double worst = 0;
   for (int k = 0; k < 100; ++k) {
     const JointVector v = ik.random_configuration(rng);
-    KDL::JntArray q(7);
-    for (int j = 0; j < 7; ++j) q(static_cast<unsigned>(j)) = v[j];
+    KDL::JntArray q(arm.n);
+    to_kdl(v, q);
     KDL::Frame X;
     fk.JntToCart(q, X);
-    const RigidTransform Y = chain().tip_pose(v);
+    const RigidTransform Y = rb.chain().tip_pose(v);
     for (int r = 0; r < 3; ++r) {
       worst = std::max(worst, std::abs(X.p(r) - Y.translation()[r]));
       for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(X.M(r, c) - Y.linear()(r, c)));
@@ -284,7 +380,10 @@ void BM_KdlChainMatchesOurs(benchmark::State& state) {
   state.counters["max_fk_difference"] = worst;
   if (worst > 1e-12) state.SkipWithError("KDL chain differs from ours");
 }
-BENCHMARK(BM_KdlChainMatchesOurs)->Iterations(1);
+BENCHMARK_CAPTURE(BM_KdlChainMatchesOurs, yumi, RobotId::kYumi)->Iterations(1);
+#ifdef WRENCH_BALANCING_HAVE_URDF
+BENCHMARK_CAPTURE(BM_KdlChainMatchesOurs, ur5e, RobotId::kUr5e)->Iterations(1);
+#endif
 
 #endif  // WRENCH_BALANCING_HAVE_KDL
 
