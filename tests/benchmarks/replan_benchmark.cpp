@@ -50,7 +50,7 @@ struct ReplanSetup {
   ReplanSetup() {
     backend::SimCellConfig config = backend::SimCellConfig::paper_cell();
     pipeline::PlanRequest base;
-    const motion::YumiModel yumi(config.yumi);
+    const motion::CellKinematics& yumi = config.kinematics;
     for (std::size_t i = 0; i < 2; ++i) {
       // The joints the simulated cells start with: IK at the initial grasp (reading the mock's
       // arms before they are activated gives no joints).
@@ -130,7 +130,7 @@ void BM_ReachFlood(benchmark::State& state) {
   const planning::Grasp grasp{r.grasps[i].p_T, r.grasps[i].theta};
   const planning::Dmg& dmg = s.planner.dmg();
   const std::uint32_t node = planning::locate_grasp(dmg, grasp, 0.0075).node;
-  const motion::YumiModel yumi;
+  const motion::CellKinematics yumi = motion::yumi_kinematics();
   std::size_t reachable = 0;
   for (auto _ : state) {
     const motion::ArmReach reach = motion::compute_arm_reach(
