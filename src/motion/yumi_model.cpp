@@ -48,15 +48,18 @@ std::vector<RevoluteJoint> make_joints(YumiSide side) {
 
 }  // namespace
 
+void YumiModelOptions::validate(const std::string& where) const {
+  if (!(ft_sensor_length >= 0.0) || !std::isfinite(ft_sensor_length)) {
+    throw_invalid_argument(where, "ft_sensor_length", ft_sensor_length,
+                           "must be non-negative and finite");
+  }
+  if (!(tcp_offset >= 0.0) || !std::isfinite(tcp_offset)) {
+    throw_invalid_argument(where, "tcp_offset", tcp_offset, "must be non-negative and finite");
+  }
+}
+
 YumiModel::YumiModel(const YumiModelOptions& options) : options_(options) {
-  if (!(options.ft_sensor_length >= 0.0) || !std::isfinite(options.ft_sensor_length)) {
-    throw_invalid_argument("YumiModelOptions", "ft_sensor_length", options.ft_sensor_length,
-                           "must be non-negative and finite");
-  }
-  if (!(options.tcp_offset >= 0.0) || !std::isfinite(options.tcp_offset)) {
-    throw_invalid_argument("YumiModelOptions", "tcp_offset", options.tcp_offset,
-                           "must be non-negative and finite");
-  }
+  options.validate();
   const RigidTransform X_L7_G = link7_to_tcp(options);
   right_ = ArmChain(make_joints(YumiSide::kRight), X_L7_G);
   left_ = ArmChain(make_joints(YumiSide::kLeft), X_L7_G);

@@ -186,7 +186,7 @@ void EgmArmConfig::validate(const std::string& where) const {
     throw_invalid_argument(where, "feedback_timeout", feedback_timeout,
                            "must be positive and finite [s]");
   }
-  // `model` has no validate() of its own; the YumiModel it builds checks what it uses.
+  model.validate(where + ".model");
   const motion::YumiModel yumi(model);
   const auto& chain = yumi.chain(side);
   if (((chain.lower_limits().array() + limit_margin) >

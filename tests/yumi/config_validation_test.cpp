@@ -140,6 +140,9 @@ TEST(EgmArmConfig, EveryBrokenFieldIsRefusedByName) {
           {"EgmArmConfig: activation_timeout", Edit([](C& c) { c.activation_timeout = kNan; })},
           {"EgmArmConfig: feedback_timeout", Edit([](C& c) { c.feedback_timeout = -1.0; })},
           {"EgmArmConfig: feedback_timeout", Edit([](C& c) { c.feedback_timeout = kInf; })},
+          {"EgmArmConfig.model: ft_sensor_length",
+           Edit([](C& c) { c.model.ft_sensor_length = kNan; })},
+          {"EgmArmConfig.model: tcp_offset", Edit([](C& c) { c.model.tcp_offset = -0.1; })},
       },
       [](const C& c) { EgmArm arm(c); });
 }

@@ -51,6 +51,9 @@ struct YumiModelOptions {
   bool with_ft_sensor = true;  ///< the paper's robot has a wrist F/T sensor per arm
   double ft_sensor_length = kYumiFtSensorLength;  ///< [m] along link 7's z
   double tcp_offset = kYumiTcpOffsetZ;            ///< gripper base -> TCP along z [m]
+  /// Throws std::invalid_argument naming the field (`where`.ft_sensor_length / .tcp_offset):
+  /// negative or non-finite lengths.
+  void validate(const std::string& where = "YumiModelOptions") const;
 };
 
 /// Both arms of a YuMi as kinematic chains whose tip is the TCP (frame G).
