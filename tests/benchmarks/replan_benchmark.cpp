@@ -50,13 +50,12 @@ struct ReplanSetup {
   ReplanSetup() {
     backend::SimCellConfig config = backend::SimCellConfig::paper_cell();
     pipeline::PlanRequest base;
-    const motion::YumiModel yumi(config.yumi);
     for (std::size_t i = 0; i < 2; ++i) {
       // The joints the simulated cells start with: IK at the initial grasp (reading the mock's
       // arms before they are activated gives no joints).
       base.grasps[i] = config.initial_grasps[i];
-      base.q[i] = backend::joints_at_grasp(yumi, static_cast<planning::Arm>(i), base.grasps[i],
-                                           config.X_BT, config.tray.thickness)
+      base.q[i] = backend::joints_at_grasp(config.kinematics, static_cast<planning::Arm>(i),
+                                           base.grasps[i], config.X_BT, config.tray.thickness)
                       .q;
     }
     base.X_BT = config.X_BT;
@@ -98,14 +97,26 @@ ReplanSetup& setup() {
 /// Plans the request at COM place state.range(0) with `planner`, counting the plans found.
 void plan_from_estimate(benchmark::State& state, pipeline::StandardPlanner& planner) {
   const auto& request = setup().requests[static_cast<std::size_t>(state.range(0))];
-  std::size_t ok = 0, runs = 0;
+  std::size_t ok = 0, runs = 0, cut = 0;
+  double optimize_ms = 0.0, dmg_ms = 0.0, motion_ms = 0.0;
   for (auto _ : state) {
     const auto plan = planner.plan(request);
     benchmark::DoNotOptimize(plan.get());
     ok += plan->status == Status::kOk ? 1 : 0;
+    cut += plan->regions_cut_to_reach ? 1 : 0;
+    optimize_ms += plan->optimize_ms;
+    dmg_ms += plan->dmg_ms;
+    motion_ms += plan->motion_ms;
     ++runs;
   }
-  state.counters["plans_ok"] = static_cast<double>(ok) / static_cast<double>(runs);
+  const auto n = static_cast<double>(runs);
+  state.counters["plans_ok"] = static_cast<double>(ok) / n;
+  // Where a plan's (wall) time goes, mean per plan; cut = Problem 1 solved again on the regions
+  // cut to reach.
+  state.counters["opt_ms"] = optimize_ms / n;
+  state.counters["dmg_ms"] = dmg_ms / n;
+  state.counters["motion_ms"] = motion_ms / n;
+  state.counters["cut"] = static_cast<double>(cut) / n;
 }
 
 /// Optimise -> DMG + Algorithm 1 -> IK and trajectories -> execution plan, from a known COM
@@ -130,11 +141,11 @@ void BM_ReachFlood(benchmark::State& state) {
   const planning::Grasp grasp{r.grasps[i].p_T, r.grasps[i].theta};
   const planning::Dmg& dmg = s.planner.dmg();
   const std::uint32_t node = planning::locate_grasp(dmg, grasp, 0.0075).node;
-  const motion::YumiModel yumi;
+  const motion::CellKinematics& kinematics = s.planner.config().kinematics;
   std::size_t reachable = 0;
   for (auto _ : state) {
     const motion::ArmReach reach = motion::compute_arm_reach(
-        yumi, arm, dmg, r.X_BT, s.planner.config().tray.thickness, grasp, node, r.q[i]);
+        kinematics, arm, dmg, r.X_BT, s.planner.config().tray.thickness, grasp, node, r.q[i]);
     reachable = reach.reachable;
     benchmark::DoNotOptimize(reach.forbidden.size());
   }
