@@ -315,12 +315,14 @@ std::vector<Vector2> coarse_points(const ConvexPiece& piece, int n) {
   return points;
 }
 
-// The `count` lowest-cost pairs of the coarse grids that are pairwise at least `separation`
-// apart in (p1, p2) [m].
-void add_grid_starts(const BalancingCost& cost, const ConvexPiece& a, const ConvexPiece& b, int n,
-                     int count, double separation, std::vector<GraspPair>& starts) {
+// The `count` lowest-cost pairs of the coarse grids `c1` x `c2` (coarse_points of the two
+// pieces) that are pairwise at least `separation` apart in (p1, p2) [m]. Candidates are taken in
+// increasing cost (equal costs in grid order), a block of the cheapest at a time: the first
+// block nearly always holds the picks, so the thousands of candidates are not all sorted.
+void add_grid_starts(const BalancingCost& cost, const std::vector<Vector2>& c1,
+                     const std::vector<Vector2>& c2, int count, double separation,
+                     std::vector<GraspPair>& starts) {
   if (count <= 0) return;
-  const std::vector<Vector2> c1 = coarse_points(a, n), c2 = coarse_points(b, n);
   struct Candidate {
     double cost;
     std::uint32_t i, j;
@@ -334,24 +336,34 @@ void add_grid_starts(const BalancingCost& cost, const ConvexPiece& a, const Conv
           {cost(c1[i], c2[j]), static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)});
     }
   }
-  std::sort(candidates.begin(), candidates.end(),
-            [](const Candidate& x, const Candidate& y) { return x.cost < y.cost; });
-  std::vector<GraspPair> picked;
-  for (const Candidate& c : candidates) {
-    const GraspPair pair{c1[c.i], c2[c.j]};
-    bool distinct = true;
-    for (const GraspPair& q : picked) {
-      const double d2 = (q.p1 - pair.p1).squaredNorm() + (q.p2 - pair.p2).squaredNorm();
-      if (d2 < separation * separation) {
-        distinct = false;
-        break;
+  const auto cheaper = [](const Candidate& x, const Candidate& y) {
+    if (x.cost != y.cost) return x.cost < y.cost;
+    return x.i != y.i ? x.i < y.i : x.j < y.j;
+  };
+  const std::size_t picked_before = starts.size();
+  const auto picked = [&] { return static_cast<int>(starts.size() - picked_before); };
+  const std::ptrdiff_t block =
+      std::max<std::ptrdiff_t>(64, 16 * static_cast<std::ptrdiff_t>(count));
+  auto first = candidates.begin();
+  while (first != candidates.end() && picked() < count) {
+    const auto last = candidates.end() - first > block ? first + block : candidates.end();
+    if (last != candidates.end()) std::nth_element(first, last, candidates.end(), cheaper);
+    std::sort(first, last, cheaper);
+    for (auto c = first; c != last && picked() < count; ++c) {
+      const GraspPair pair{c1[c->i], c2[c->j]};
+      bool distinct = true;
+      for (std::size_t q = picked_before; q < starts.size(); ++q) {
+        const double d2 =
+            (starts[q].p1 - pair.p1).squaredNorm() + (starts[q].p2 - pair.p2).squaredNorm();
+        if (d2 < separation * separation) {
+          distinct = false;
+          break;
+        }
       }
+      if (distinct) starts.push_back(pair);
     }
-    if (!distinct) continue;
-    picked.push_back(pair);
-    if (static_cast<int>(picked.size()) == count) break;
+    first = last;
   }
-  starts.insert(starts.end(), picked.begin(), picked.end());
 }
 
 }  // namespace
@@ -406,6 +418,14 @@ BalancingResult solve_global(const BalancingProblem& problem, const MultiStartOp
   };
   std::vector<Answer> answers;
   std::vector<GraspPair> start_list;
+  // Each piece's coarse points, once (not once per pair of pieces).
+  std::vector<std::vector<Vector2>> coarse1, coarse2;
+  if (multistart.grid_starts > 0) {
+    for (const ConvexPiece& a : pieces1)
+      coarse1.push_back(coarse_points(a, multistart.grid_points));
+    for (const ConvexPiece& b : pieces2)
+      coarse2.push_back(coarse_points(b, multistart.grid_points));
+  }
   for (std::size_t i = 0; i < pieces1.size(); ++i) {
     for (std::size_t j = 0; j < pieces2.size(); ++j) {
       const ConvexPiece& a = pieces1[i];
@@ -416,8 +436,10 @@ BalancingResult solve_global(const BalancingProblem& problem, const MultiStartOp
             {a.closest_point(multistart.initial->p1), b.closest_point(multistart.initial->p2)});
       }
       start_list.push_back({a.polygon.centroid(), b.polygon.centroid()});
-      add_grid_starts(cost, a, b, multistart.grid_points, multistart.grid_starts,
-                      0.25 * scaling.half_size, start_list);
+      if (multistart.grid_starts > 0) {
+        add_grid_starts(cost, coarse1[i], coarse2[j], multistart.grid_starts,
+                        0.25 * scaling.half_size, start_list);
+      }
       for (int k = 0; k < multistart.random_starts; ++k) {
         const Vector2 s1 = sample_piece(a.polygon, rng);
         const Vector2 s2 = sample_piece(b.polygon, rng);
