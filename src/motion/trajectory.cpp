@@ -151,10 +151,12 @@ struct TrajectoryBuilder {
   };
 
   // Feasible sddot interval on grid interval [k, k+1] entered at state x: |a u + b x| <= A at
-  // both ends (at the far end the state is x + 2 delta u), and x + 2 delta u >= 0.
+  // both ends (at the far end the state is x + 2 delta u), and x + 2 delta u >= 0. With
+  // `stop_when_empty`, an empty interval is returned as soon as it is known to be empty (its
+  // bounds then are not the final ones; only for callers that ask whether it is empty).
   static Bounds accel_bounds(const JointVector& a0, const JointVector& b0, const JointVector& a1,
-                             const JointVector& b1, const JointVector& A, double x,
-                             double delta) noexcept {
+                             const JointVector& b1, const JointVector& A, double x, double delta,
+                             bool stop_when_empty = false) noexcept {
     Bounds r{-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
     const auto add = [&r](double coeff, double offset, double limit) {
       // limit >= |coeff u + offset|
@@ -172,9 +174,28 @@ struct TrajectoryBuilder {
     for (int j = 0; j < A.size(); ++j) {
       add(a0[j], b0[j] * x, A[j]);
       add(a1[j] + 2.0 * delta * b1[j], b1[j] * x, A[j]);
+      // lo only grows and hi only shrinks: once empty, the interval stays empty.
+      if (stop_when_empty && !(r.lo <= r.hi)) return r;
     }
     r.lo = std::max(r.lo, -x / (2.0 * delta));
     return r;
+  }
+
+  // 60 halvings of [lo, hi] towards the largest state `ok` accepts; returns lo. Stops early,
+  // with the same answer, once the midpoint rounds to an end (lo and hi adjacent doubles): from
+  // there on the remaining halvings would repeat the same test and leave lo as it is.
+  template <class Ok>
+  static double bisect(double lo, double hi, const Ok& ok) {
+    for (int it = 0; it < 60; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      if (mid == lo) break;
+      if (mid == hi) {
+        if (ok(mid)) lo = mid;
+        break;
+      }
+      (ok(mid) ? lo : hi) = mid;
+    }
+    return lo;
   }
 
   static JointTrajectory build(const std::vector<JointVector>& q,
@@ -233,18 +254,10 @@ struct TrajectoryBuilder {
       // Acceleration-feasible states form an interval [0, x*]; bisect for x*.
       const std::size_t k1 = std::min(k + 1, K);
       const auto feasible = [&](double x) {
-        const Bounds r = accel_bounds(a[k], b[k], a[k1], b[k1], A, x, delta);
+        const Bounds r = accel_bounds(a[k], b[k], a[k1], b[k1], A, x, delta, true);
         return r.lo <= r.hi;
       };
-      if (!feasible(x_max)) {
-        double lo = 0.0;
-        double hi = x_max;
-        for (int it = 0; it < 60; ++it) {
-          const double mid = 0.5 * (lo + hi);
-          (feasible(mid) ? lo : hi) = mid;
-        }
-        x_max = lo;
-      }
+      if (!feasible(x_max)) x_max = bisect(0.0, x_max, feasible);
       mvc[k] = x_max;
     }
     // Backward pass: largest controllable state (able to stop at the end).
@@ -252,19 +265,11 @@ struct TrajectoryBuilder {
     xb[K] = 0.0;
     for (std::size_t k = K; k-- > 0;) {
       const auto ok = [&](double x) {
-        const Bounds r = accel_bounds(a[k], b[k], a[k + 1], b[k + 1], A, x, delta);
+        const Bounds r = accel_bounds(a[k], b[k], a[k + 1], b[k + 1], A, x, delta, true);
         return r.lo <= r.hi && x + 2.0 * delta * r.lo <= xb[k + 1] * (1.0 + 1e-12) + 1e-15;
       };
       double x = mvc[k];
-      if (!ok(x)) {
-        double lo = 0.0;
-        double hi = x;
-        for (int it = 0; it < 60; ++it) {
-          const double mid = 0.5 * (lo + hi);
-          (ok(mid) ? lo : hi) = mid;
-        }
-        x = lo;
-      }
+      if (!ok(x)) x = bisect(0.0, x, ok);
       xb[k] = x;
     }
     // Forward pass: as fast as the limits and the controllable set allow.
