@@ -44,6 +44,7 @@ pipeline::StandardPlannerConfig without_reach() {
 struct ReplanSetup {
   pipeline::StandardPlanner planner{with_reach()};
   pipeline::StandardPlanner planner_without_reach{without_reach()};
+  pipeline::StandardPlanner planner_refusing{with_reach()};  ///< BM_PlanWithoutFeasiblePlan's
   std::vector<pipeline::PlanRequest> requests;
   std::vector<std::vector<estimation::ComMeasurement>> samples;  ///< 1 s at 100 Hz per request
 
@@ -131,6 +132,24 @@ void BM_PlanFromEstimateWithoutReach(benchmark::State& state) {
   plan_from_estimate(state, setup().planner_without_reach);
 }
 BENCHMARK(BM_PlanFromEstimateWithoutReach)->DenseRange(0, 7)->Unit(benchmark::kMillisecond);
+
+/// A request without a feasible plan (goal: answered <= 5 ms median): request 0 with the tray
+/// 2 m farther along x, the arms' joints as at the start (so they no longer hold the grasps and
+/// the flood does not apply: reach is left to the motion step). Its own planner, so that the
+/// other cases' reach cache is untouched.
+void BM_PlanWithoutFeasiblePlan(benchmark::State& state) {
+  pipeline::PlanRequest request = setup().requests[0];
+  request.X_BT.translation().x() += 2.0;
+  std::size_t refused = 0, runs = 0;
+  for (auto _ : state) {
+    const auto plan = setup().planner_refusing.plan(request);
+    benchmark::DoNotOptimize(plan.get());
+    refused += plan->status != Status::kOk ? 1 : 0;
+    ++runs;
+  }
+  state.counters["refused"] = static_cast<double>(refused) / static_cast<double>(runs);
+}
+BENCHMARK(BM_PlanWithoutFeasiblePlan)->Unit(benchmark::kMillisecond);
 
 /// Each arm's reach flood alone (what a new tray pose costs once): argument = arm index.
 void BM_ReachFlood(benchmark::State& state) {
