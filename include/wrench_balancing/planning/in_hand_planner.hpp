@@ -70,7 +70,7 @@ struct LoadLimits {
 struct PlannerOptions {
   OrderingMode mode = OrderingMode::kLoadAware;
   PathMeasure measure = PathMeasure::kNodeCount;
-  PathOptions path;                ///< obstacle policy and penalty of every query
+  PathOptions path;  ///< obstacle policy and penalty of every query
   /// The holding gripper's footprint grows by this [m]: the moving gripper's executed contacts
   /// follow the planned ones only within the arm's tracking, as for objects
   /// (StandardPlannerConfig::object_clearance).
