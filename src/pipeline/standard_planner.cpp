@@ -164,26 +164,53 @@ void StandardPlanner::update_objects(const PlanRequest& request) {
   }
 }
 
-void StandardPlanner::update_reach(const PlanRequest& request, BalancePlan& plan) {
+bool StandardPlanner::holds_grasp(int arm, const PlanRequest& request) const {
+  const RigidTransform X_BG =
+      config_.kinematics.chain(static_cast<planning::Arm>(arm)).tip_pose(request.q[k(arm)]);
+  for (motion::GraspFlip flip : {motion::GraspFlip::kUp, motion::GraspFlip::kDown}) {
+    const Vector6 e =
+        motion::pose_error(request.X_BT * motion::grasp_pose_in_tray(request.grasps[k(arm)],
+                                                                     config_.tray.thickness, flip),
+                           X_BG);
+    // Far beyond the camera's noise and the IK's tolerance.
+    if (e.head<3>().norm() <= 0.01 && e.tail<3>().norm() <= 0.1) return true;
+  }
+  return false;
+}
+
+bool StandardPlanner::update_reach(const PlanRequest& request, BalancePlan& plan,
+                                   std::string& message) {
   reach_ = {nullptr, nullptr};
   if (!config_.use_reach || !request.plan_motion) {
-    return;
+    return true;
   }
   const auto t0 = Clock::now();
   const double search = grasp_search_distance();
   for (int i = 0; i < 2; ++i) {
     const planning::Grasp grasp{request.grasps[k(i)].p_T, request.grasps[k(i)].theta};
     const planning::NodeGrasp start = planning::locate_grasp(dmg_, grasp, search);
-    // A start off the DMG is Algorithm 1's to report; joints that do not hold the grasp (no IK
-    // solution near them) leave this arm's reach to the motion step, as without reach.
+    // A start off the DMG is Algorithm 1's to report.
     if (start.status != Status::kOk) continue;
     const motion::ArmReach& r = reach_cache_.reach(static_cast<planning::Arm>(i), request.X_BT,
                                                    grasp, start.node, request.q[k(i)]);
+    if (r.status == Status::kNoSolution && !holds_grasp(i, request)) {
+      // The arm's TCP is nowhere near its grasp at this tray pose: no slide can start from
+      // there, and the motion step would spend its whole IK budget finding that out.
+      message = "reach: arm " + std::to_string(i + 1) +
+                "'s joints do not hold its grasp at this tray pose (its TCP is more than 1 cm or "
+                "0.1 rad from the grasp): the tray pose or the joints are off";
+      plan.reach_ms = ms_since(t0);
+      return false;
+    }
+    // Joints near the grasp whose start node has no IK solution near them (the node is up to
+    // 1.5 resolutions away, at an angle of its own): this arm's reach is left to the motion
+    // step, as without reach.
     if (!r.ok()) continue;
     reach_[k(i)] = &r;
     plan.reachable_nodes[k(i)] = r.reachable;
   }
   plan.reach_ms = ms_since(t0);
+  return true;
 }
 
 bool StandardPlanner::cut_regions(std::string& message) {
@@ -235,7 +262,10 @@ std::unique_ptr<BalancePlan> StandardPlanner::plan(const PlanRequest& request) {
 
   // 0. Each arm's reach at this tray pose (cached while the pose and the IK branch hold), and the
   // objects grown by their clearances.
-  update_reach(request, *plan);
+  std::string reach_message;
+  if (!update_reach(request, *plan, reach_message)) {
+    return fail(Status::kNoSolution, reach_message);
+  }
   update_objects(request);
 
   // 1. Problem 1 (eq. 10), started from the current grasps among the other starts; or the

@@ -193,4 +193,35 @@ TEST(StandardPlannerReach, EveryPlanWithATargetHasAMotionForBothArms) {
   EXPECT_EQ(planner.reach_floods()[1], 1);
 }
 
+// Joints that do not hold the request's grasps (the tray reported 2 m away from where the arms
+// hold it): refused by the reach step with a reason, before Problem 1 and before the motion step
+// could spend its IK budget on a pose no arm reaches.
+TEST(StandardPlannerReach, JointsThatDoNotHoldTheGraspAreRefusedBeforeTheMotionStep) {
+  pipeline::StandardPlannerConfig config;
+  config.kinematics = yumi_kinematics();
+  config.dmg.resolution = 0.01;
+  pipeline::StandardPlanner planner(config);
+  const RigidTransform X_BT = default_tray_pose();
+  pipeline::PlanRequest request;
+  request.grasps = {planning::ContactWaypoint{Vector2(-0.13, 0.0), 0.0},
+                    planning::ContactWaypoint{Vector2(0.13, 0.0), kPi}};
+  for (int i = 0; i < 2; ++i) {
+    const GraspIkResult ik = backend::joints_at_grasp(config.kinematics, static_cast<Arm>(i),
+                                                      request.grasps[static_cast<std::size_t>(i)],
+                                                      X_BT, config.tray.thickness);
+    ASSERT_EQ(ik.status, Status::kOk);
+    request.q[static_cast<std::size_t>(i)] = ik.q;
+  }
+  request.X_BT = X_BT;
+  request.X_BT.translation().x() += 2.0;
+  request.p_com = Vector3(0.03, 0.02, 0.0);
+  request.f_com = Vector3(0.0, 0.0, -0.3 * kStandardGravity);
+  const auto plan = planner.plan(request);
+  EXPECT_EQ(plan->status, Status::kNoSolution);
+  EXPECT_NE(plan->message.find("arm 1's joints do not hold its grasp"), std::string::npos)
+      << plan->message;
+  EXPECT_TRUE(plan->motions[0].waypoints.empty());  // the motion step never ran
+  EXPECT_TRUE(plan->motions[1].waypoints.empty());
+}
+
 }  // namespace

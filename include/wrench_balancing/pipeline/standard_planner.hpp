@@ -16,6 +16,7 @@
 /// The DMG is built once, in the constructor.
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <wrench_balancing/model/gripper.hpp>
@@ -111,7 +112,10 @@ class StandardPlanner final : public BalancePlanner {
   /// Peak predicted loads over the whole sequence (the arms move in `order`, arm order[n] along
   /// *moves[n]) and the balance after it, into `plan`.
   /// Step 0: each arm's reach for `request` into reach_[] (null where reach is not used).
-  void update_reach(const PlanRequest& request, BalancePlan& plan);
+  // True when arm's TCP at its joints is at its grasp (within 1 cm and 0.1 rad, either flip).
+  bool holds_grasp(int arm, const PlanRequest& request) const;
+  // False (with `message`) when an arm's joints do not hold its grasp at the request's pose.
+  bool update_reach(const PlanRequest& request, BalancePlan& plan, std::string& message);
   /// Problem 1's regions cut to reach_[] into reach_regions_ (recut only after a new flood).
   /// Returns false (and sets `message`) when an arm can reach no part of its region.
   bool cut_regions(std::string& message);
