@@ -73,25 +73,10 @@ TEST(MujocoEpisode, BalancesTheMugOnThePaperTray) {
 // torque_limit while the contact forces carried 0.02 N m. Now the request runs to the end and the
 // true torque about the grasp line falls (truth: the scenario's masses and the measured contacts).
 TEST(MujocoEpisode, DemoFirstRequestRunsWithoutBouncingOnThePads) {
-  constexpr const char* kDemo = R"(
-tray: {size: [0.30, 0.20], thickness: 0.002, mass: 0.186}
-objects:
-  - {name: mug, mass: 0.150, height: 0.09, box: {centre: [0.06, 0.055], size: [0.08, 0.08]}}
-  - {name: box, mass: 0.060, height: 0.04, box: {centre: [-0.03, -0.06], size: [0.06, 0.04]}}
-balancing:
-  alpha: 10
-  beta: 100
-  gamma: 1000
-  d_min: 0.15
-  regions: {preset: sides, exclude_edges: [0]}
-grasps:
-  initial:
-    - {p: [-0.13, 0.0], theta_deg: 0}
-    - {p: [0.13, 0.0], theta_deg: 180}
-estimation: {observation_noise: 0.0001, process_noise: 0.00000001}
-simulation: {seed: 1, duration_s: 8, force_noise: 0.02, torque_noise: 0.002}
-)";
-  const scenario::Scenario s = scenario::load_scenario_string(kDemo, "<test>");
+  // The built-in demo's first 8 s: its tray, objects, weights and grasps, without the apple.
+  scenario::Scenario s = scenario::load_scenario_string(scenario::demo_scenario_text(), "<demo>");
+  s.simulation.events.clear();
+  s.simulation.duration = 8.0;
   RunConfiguration r = configure(s);
   mujoco::MujocoCell cell(r.cell);
   pipeline::StandardPlanner planner(r.planner);
