@@ -3,8 +3,12 @@
 # compiled in only when liborocos-kdl-dev is installed.
 find_package(orocos_kdl QUIET)
 if(orocos_kdl_FOUND)
+  # KDL's config lists ${Boost_INCLUDE_DIRS}, which is "...-NOTFOUND" here when dmg_benchmark's
+  # search for Boost failed (no libboost-dev): KDL does not need it, so drop it.
+  set(kdl_include_dirs ${orocos_kdl_INCLUDE_DIRS})
+  list(FILTER kdl_include_dirs EXCLUDE REGEX "NOTFOUND$")
   target_include_directories(${WRENCH_BALANCING_BENCHMARK_TARGET} SYSTEM PRIVATE
-                             ${orocos_kdl_INCLUDE_DIRS})
+                             ${kdl_include_dirs})
   target_link_libraries(${WRENCH_BALANCING_BENCHMARK_TARGET} PRIVATE ${orocos_kdl_LIBRARIES})
   target_compile_definitions(${WRENCH_BALANCING_BENCHMARK_TARGET} PRIVATE
                              WRENCH_BALANCING_HAVE_KDL=1)
