@@ -366,7 +366,78 @@ void add_grid_starts(const BalancingCost& cost, const std::vector<Vector2>& c1,
   }
 }
 
+// Distance between two convex polygons given by their vertices, 0 when they overlap [m]. They
+// are disjoint when some edge normal of either separates their projections (separating axes);
+// the distance of disjoint convex polygons is then the least vertex-to-edge distance.
+double convex_distance(const std::vector<Vector2>& a, const std::vector<Vector2>& b) noexcept {
+  const auto separated_along_edges_of = [](const std::vector<Vector2>& p,
+                                           const std::vector<Vector2>& q) {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const Vector2 e = p[(i + 1) % p.size()] - p[i];
+      const Vector2 n(-e.y(), e.x());
+      double p_lo = std::numeric_limits<double>::infinity(), p_hi = -p_lo;
+      double q_lo = p_lo, q_hi = -p_lo;
+      for (const Vector2& v : p) {
+        p_lo = std::min(p_lo, n.dot(v));
+        p_hi = std::max(p_hi, n.dot(v));
+      }
+      for (const Vector2& v : q) {
+        q_lo = std::min(q_lo, n.dot(v));
+        q_hi = std::max(q_hi, n.dot(v));
+      }
+      if (q_lo > p_hi || p_lo > q_hi) return true;
+    }
+    return false;
+  };
+  if (!separated_along_edges_of(a, b) && !separated_along_edges_of(b, a)) return 0.0;
+  double d = std::numeric_limits<double>::infinity();
+  const auto vertices_to_edges = [&d](const std::vector<Vector2>& p,
+                                      const std::vector<Vector2>& q) {
+    for (const Vector2& v : p) {
+      for (std::size_t j = 0; j < q.size(); ++j) {
+        d = std::min(d, model::distance_to_segment(v, q[j], q[(j + 1) % q.size()]));
+      }
+    }
+  };
+  vertices_to_edges(a, b);
+  vertices_to_edges(b, a);
+  return d;
+}
+
 }  // namespace
+
+double pair_cost_lower_bound(const BalancingCost& cost, const ConvexPiece& a,
+                             const ConvexPiece& b) {
+  const auto& va = a.polygon.vertices();
+  const auto& vb = b.polygon.vertices();
+  if (convex_distance(va, vb) < 1e-5) return 0.0;  // |d| may vanish: eq. (3) degenerates
+  double d_max = 0.0;  // the largest |p2 - p1|, reached at a pair of vertices
+  for (const Vector2& p : va) {
+    for (const Vector2& q : vb) d_max = std::max(d_max, (q - p).norm());
+  }
+  const BalancingWeights& w = cost.weights();
+  const Vector3& com = cost.p_com();
+  const Vector2 c = com.head<2>();
+  // The midpoints (p1 + p2) / 2 come within r of c iff `a` comes within 2 r of 2 c - p2.
+  std::vector<Vector2> reflected;
+  reflected.reserve(vb.size());
+  for (const Vector2& q : vb) reflected.push_back(2.0 * c - q);
+  const double to_midpoints = 0.5 * convex_distance(va, reflected);
+  double force_weight = w.alpha, torque_weight = w.beta, constant = w.beta * com.z() * com.z();
+  if (w.form == CostForm::kWrench) {
+    const Vector3& f = cost.f_com();
+    force_weight = w.alpha * f.squaredNorm();
+    torque_weight = com.z() == 0.0 ? w.beta * f.z() * f.z() : 0.0;
+    constant = 0.0;
+  }
+  double bound =
+      std::min(4.0 * force_weight / (d_max * d_max), torque_weight) * to_midpoints * to_midpoints +
+      constant;
+  if (w.penalty == DistancePenalty::kSmooth && d_max < w.d_min) {
+    bound += w.gamma * (w.d_min - d_max) * (w.d_min - d_max);
+  }
+  return std::isfinite(bound) && bound > 0.0 ? bound : 0.0;
+}
 
 BalancingResult solve_local(const BalancingProblem& problem, const GraspPair& start,
                             const SolverOptions& options) {
@@ -426,42 +497,68 @@ BalancingResult solve_global(const BalancingProblem& problem, const MultiStartOp
     for (const ConvexPiece& b : pieces2)
       coarse2.push_back(coarse_points(b, multistart.grid_points));
   }
+  // The pairs of pieces, each with its random starts drawn in pair order (so that skipping a
+  // pair changes no other pair's draws) and its lower bound; visited in increasing bound, so
+  // that a good answer comes early and the pairs that cannot beat it are skipped.
+  struct Pair {
+    std::size_t i, j;
+    double bound;
+    std::vector<GraspPair> random_starts;
+  };
+  std::vector<Pair> pairs;
+  pairs.reserve(pieces1.size() * pieces2.size());
   for (std::size_t i = 0; i < pieces1.size(); ++i) {
     for (std::size_t j = 0; j < pieces2.size(); ++j) {
-      const ConvexPiece& a = pieces1[i];
-      const ConvexPiece& b = pieces2[j];
-      start_list.clear();
-      if (multistart.initial) {
-        start_list.push_back(
-            {a.closest_point(multistart.initial->p1), b.closest_point(multistart.initial->p2)});
-      }
-      start_list.push_back({a.polygon.centroid(), b.polygon.centroid()});
-      if (multistart.grid_starts > 0) {
-        add_grid_starts(cost, coarse1[i], coarse2[j], multistart.grid_starts,
-                        0.25 * scaling.half_size, start_list);
-      }
+      Pair pair{i, j, 0.0, {}};
       for (int k = 0; k < multistart.random_starts; ++k) {
-        const Vector2 s1 = sample_piece(a.polygon, rng);
-        const Vector2 s2 = sample_piece(b.polygon, rng);
-        start_list.push_back({s1, s2});
+        const Vector2 s1 = sample_piece(pieces1[i].polygon, rng);
+        const Vector2 s2 = sample_piece(pieces2[j].polygon, rng);
+        pair.random_starts.push_back({s1, s2});
       }
-      for (std::size_t k = 0; k < start_list.size(); ++k) {
-        const GraspPair& start = start_list[k];
-        const bool repeated = std::any_of(
-            start_list.begin(), start_list.begin() + static_cast<std::ptrdiff_t>(k),
-            [&](const GraspPair& q) {
-              return (q.p1 - start.p1).squaredNorm() + (q.p2 - start.p2).squaredNorm() < 1e-18;
-            });
-        if (repeated) continue;
-        const LocalOutcome local = run_slsqp(cost, scaling, a, b, start, options);
-        evaluations += local.evaluations;
-        ++starts;
-        const double c = cost(local.answer.p1, local.answer.p2);
-        best_cost = std::min(best_cost, c);
-        answers.push_back({local, c, i, j});
-      }
+      if (multistart.prune_pairs) pair.bound = pair_cost_lower_bound(cost, pieces1[i], pieces2[j]);
+      pairs.push_back(std::move(pair));
     }
   }
+  std::stable_sort(pairs.begin(), pairs.end(),
+                   [](const Pair& x, const Pair& y) { return x.bound < y.bound; });
+  for (const Pair& pair : pairs) {
+    // No answer of this pair (or of any later one) can come within the tie tolerance of the best.
+    if (multistart.prune_pairs && pair.bound > best_cost + multistart.tie_tolerance) break;
+    const std::size_t i = pair.i, j = pair.j;
+    const ConvexPiece& a = pieces1[i];
+    const ConvexPiece& b = pieces2[j];
+    start_list.clear();
+    if (multistart.initial) {
+      start_list.push_back(
+          {a.closest_point(multistart.initial->p1), b.closest_point(multistart.initial->p2)});
+    }
+    start_list.push_back({a.polygon.centroid(), b.polygon.centroid()});
+    if (multistart.grid_starts > 0) {
+      add_grid_starts(cost, coarse1[i], coarse2[j], multistart.grid_starts,
+                      0.25 * scaling.half_size, start_list);
+    }
+    start_list.insert(start_list.end(), pair.random_starts.begin(), pair.random_starts.end());
+    for (std::size_t k = 0; k < start_list.size(); ++k) {
+      const GraspPair& start = start_list[k];
+      const bool repeated = std::any_of(
+          start_list.begin(), start_list.begin() + static_cast<std::ptrdiff_t>(k),
+          [&](const GraspPair& q) {
+            return (q.p1 - start.p1).squaredNorm() + (q.p2 - start.p2).squaredNorm() < 1e-18;
+          });
+      if (repeated) continue;
+      const LocalOutcome local = run_slsqp(cost, scaling, a, b, start, options);
+      evaluations += local.evaluations;
+      ++starts;
+      const double c = cost(local.answer.p1, local.answer.p2);
+      best_cost = std::min(best_cost, c);
+      answers.push_back({local, c, i, j});
+    }
+  }
+  // The answers in pair order (each pair's in start order), as without pruning, for the choice
+  // below, where the first of equal answers wins.
+  std::stable_sort(answers.begin(), answers.end(), [](const Answer& x, const Answer& y) {
+    return x.piece1 != y.piece1 ? x.piece1 < y.piece1 : x.piece2 < y.piece2;
+  });
   const Answer* chosen = nullptr;
   double chosen_move = std::numeric_limits<double>::infinity();
   for (const Answer& a : answers) {

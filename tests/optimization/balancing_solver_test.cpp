@@ -3,9 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <string>
+#include <vector>
 
 #include <wrench_balancing/optimization/balancing_solver.hpp>
 
@@ -255,6 +258,133 @@ TEST(BalancingSolver, MultiStartIsDeterministicForASeed) {
   EXPECT_EQ(a.evaluations, b.evaluations);
   EXPECT_EQ(a.starts, b.starts);
   EXPECT_LE(a.starts, 8);  // centroids + 3 grid + 4 random (repeated starts skipped)
+}
+
+// A region of `count` random small rectangles in x in [x_lo, x_hi] (they may overlap), as the
+// regions cut to the arms' reach are: many small pieces.
+GraspRegion random_pieces(std::mt19937& rng, double x_lo, double x_hi, int count) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<model::Polygon2> pieces;
+  for (int k = 0; k < count; ++k) {
+    pieces.push_back(model::Polygon2::oriented_rectangle(
+        Vector2(x_lo + (x_hi - x_lo) * u(rng), -0.09 + 0.18 * u(rng)), 0.005 + 0.04 * u(rng),
+        0.005 + 0.04 * u(rng), -0.5 + u(rng)));
+  }
+  return GraspRegion(pieces, "random pieces");
+}
+
+// The lowest cost over a dense sample of the pair (a grid over each piece, its vertices and
+// centroid): an upper bound of the pair's minimum.
+double sampled_minimum(const BalancingCost& cost, const ConvexPiece& a, const ConvexPiece& b) {
+  const auto sample = [](const ConvexPiece& piece) {
+    std::vector<Vector2> points(piece.polygon.vertices());
+    points.push_back(piece.polygon.centroid());
+    const auto [lo, hi] = piece.polygon.bounding_box();
+    for (int ix = 0; ix <= 14; ++ix) {
+      for (int iy = 0; iy <= 14; ++iy) {
+        const Vector2 p = lo + Vector2(ix / 14.0, iy / 14.0).cwiseProduct(hi - lo);
+        if (piece.violation(p) <= 0.0) points.push_back(p);
+      }
+    }
+    return points;
+  };
+  double best = std::numeric_limits<double>::infinity();
+  for (const Vector2& p1 : sample(a)) {
+    for (const Vector2& p2 : sample(b)) best = std::min(best, cost(p1, p2));
+  }
+  return best;
+}
+
+TEST(PairCostLowerBound, IsTheCostWhereThePiecesShrinkToPoints) {
+  // Grasps about (-0.1, 0.05) and (0.1, 0.05), the COM at the origin: the midpoints are 5 cm
+  // from it, the grasp line is along x, |d| = 0.2 m > d_min. At the centres r'_1 = r'_2 = 1/2
+  // and |r_a| = 0.05 m, so the cost is beta 0.05^2 = 0.25, and the bound
+  // min(4 alpha / |d|max^2, beta) |w|^2 tends to it as the pieces shrink.
+  BalancingWeights w;  // alpha 10, beta 100: 4 alpha / 0.2^2 = 1000 > beta
+  const BalancingCost cost(Vector3::Zero(), Vector3(0, 0, -9.81), w);
+  const auto square = [](const Vector2& centre, double half) {
+    ConvexPiece piece;
+    piece.polygon = model::Polygon2::rectangle(centre.x() - half, centre.y() - half,
+                                               centre.x() + half, centre.y() + half);
+    piece.polygon.halfplanes(piece.A, piece.b);
+    return piece;
+  };
+  for (const double half : {1e-3, 1e-4, 1e-5}) {
+    const ConvexPiece a = square(Vector2(-0.1, 0.05), half);
+    const ConvexPiece b = square(Vector2(0.1, 0.05), half);
+    const double bound = pair_cost_lower_bound(cost, a, b);
+    EXPECT_LE(bound, cost(Vector2(-0.1, 0.05), Vector2(0.1, 0.05)));
+    // |w| is short by up to sqrt(2) half: 2 beta 0.05 sqrt(2) half to first order
+    EXPECT_NEAR(bound, 0.25, 15.0 * half);
+  }
+  // Pieces that touch (eq. 3 may degenerate): no bound.
+  EXPECT_EQ(pair_cost_lower_bound(cost, square(Vector2(-0.005, 0.0), 0.005),
+                                  square(Vector2(0.005, 0.0), 0.005)),
+            0.0);
+}
+
+TEST(PairCostLowerBound, NeverExceedsTheCostAnywhereOnThePair) {
+  // Random pairs of small pieces, loads (COM off the surface too, slanted forces) and weights in
+  // every form and reading of eq. (11): the bound stays below the sampled minimum, and it is not
+  // vacuous (it prunes: positive on most pairs far from the COM).
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int positive = 0;
+  const int instances = 400;
+  for (int i = 0; i < instances; ++i) {
+    const GraspRegion a = random_pieces(rng, -0.14, -0.01, 1);
+    const GraspRegion b = random_pieces(rng, 0.01, 0.14, 1);
+    BalancingWeights w;
+    w.alpha = u(rng) < 0.2 ? 0.0 : 20.0 * u(rng);
+    w.beta = w.alpha == 0.0 || u(rng) < 0.8 ? 0.1 + 200.0 * u(rng) : 0.0;
+    w.gamma = 1000.0 * u(rng);
+    w.d_min = 0.3 * u(rng);
+    w.penalty = u(rng) < 0.3 ? DistancePenalty::kPaper : DistancePenalty::kSmooth;
+    w.form = u(rng) < 0.4 ? CostForm::kWrench : CostForm::kGeometric;
+    const Vector3 com(-0.1 + 0.2 * u(rng), -0.1 + 0.2 * u(rng), u(rng) < 0.3 ? 0.03 * u(rng) : 0.0);
+    const Vector3 f = Vector3(u(rng) < 0.5 ? 0.0 : u(rng) - 0.5, 0.0, -1.0 - 5.0 * u(rng));
+    const BalancingCost cost(com, f, w);
+    const double bound = pair_cost_lower_bound(cost, a.pieces()[0], b.pieces()[0]);
+    const double sampled = sampled_minimum(cost, a.pieces()[0], b.pieces()[0]);
+    EXPECT_GE(bound, 0.0);
+    EXPECT_LE(bound, sampled * (1.0 + 1e-12) + 1e-15) << "instance " << i;
+    positive += bound > 0.0 ? 1 : 0;
+  }
+  EXPECT_GT(positive, instances / 2);
+}
+
+TEST(BalancingSolver, PruningPairsLeavesTheAnswerAsItIs) {
+  // Regions of many small pieces (as the regions cut to reach): skipping the pairs whose bound
+  // is above the best answer so far gives the same answer, bit for bit, with fewer starts.
+  std::mt19937 rng(77);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int starts_pruned = 0, starts_all = 0;
+  for (int i = 0; i < 30; ++i) {
+    BalancingProblem problem = random_problem(rng);
+    problem.region1 = random_pieces(rng, -0.14, -0.02, 3 + i % 6);
+    problem.region2 = random_pieces(rng, 0.02, 0.14, 3 + (i / 6) % 6);
+    MultiStartOptions pruned;
+    pruned.grid_starts = 1 + i % 3;
+    pruned.random_starts = i % 2;
+    if (i % 3 != 0) {
+      pruned.initial = GraspPair{Vector2(-0.08 + 0.02 * u(rng), 0.0), Vector2(0.08, 0.02 * u(rng))};
+    }
+    MultiStartOptions all = pruned;
+    all.prune_pairs = false;
+    const BalancingResult a = solve_global(problem, pruned), b = solve_global(problem, all);
+    EXPECT_EQ(a.p1, b.p1) << "instance " << i;
+    EXPECT_EQ(a.p2, b.p2) << "instance " << i;
+    EXPECT_EQ(a.piece1, b.piece1) << "instance " << i;
+    EXPECT_EQ(a.piece2, b.piece2) << "instance " << i;
+    EXPECT_EQ(a.cost, b.cost) << "instance " << i;
+    EXPECT_EQ(a.status, b.status) << "instance " << i;
+    EXPECT_LE(a.starts, b.starts);
+    starts_pruned += a.starts;
+    starts_all += b.starts;
+  }
+  // Random weights include torque-only ones, whose bound is the distance term alone: 54 % of
+  // the starts here, against about a quarter on the planner's cut regions.
+  EXPECT_LT(starts_pruned, 0.7 * starts_all);
 }
 
 TEST(BalancingSolver, CertifyAcceptsExternalCandidates) {

@@ -101,9 +101,26 @@ struct MultiStartOptions {
   /// continuum of optima (any pair whose midpoint is the COM zeroes eq. 10's force and torque
   /// terms); without the rule the pick among them hangs on rounding and may be across the tray.
   double tie_tolerance = 1e-8;
+  /// Skip every pair of pieces whose lower bound on the cost (pair_cost_lower_bound) is above
+  /// the best answer found so far plus `tie_tolerance`; the pairs are visited in increasing
+  /// bound. No answer of a skipped pair could have won, so the result is the one without
+  /// skipping: only `evaluations` and `starts` drop (and the time).
+  bool prune_pairs = true;
   /// Throws std::invalid_argument naming the bad field.
   void validate() const;
 };
+
+/// A lower bound on `cost` over p1 in piece `a`, p2 in piece `b` (beyond the paper). With m the
+/// grasps' midpoint, d = p2 - p1 and w = c - m (c: the COM in the plane), eq. (3) and (5) give
+/// r'_1 - r'_2 = 2 (w . d) / |d|^2 and |r_a|^2 = (w x d)^2 / |d|^2 + z_com^2. So the force and
+/// torque terms are at least min(4 alpha / |d|max^2, beta) |w|^2, and |w| is at least the
+/// distance from c to the midpoints of the pair, half the distance between `a` and the point
+/// reflection of `b` through c. The distance term is at least gamma c(|d|max) (the smooth
+/// penalty falls with |d|; the paper's is bounded by 0). The wrench form weighs the force term
+/// by |f|^2 and the in-plane torque by f_z^2 (its torque bound is 0 when z_com != 0). 0 when the
+/// pieces come within 1e-5 m of each other (eq. 3 degenerates). Never above the cost's minimum
+/// over the pair.
+double pair_cost_lower_bound(const BalancingCost& cost, const ConvexPiece& a, const ConvexPiece& b);
 
 /// Multi-start SLSQP over every pair of region pieces: from `initial` (when set, projected into
 /// each piece), the pieces' centroids, the `grid_starts` best mutually distant pairs of a coarse
