@@ -1,6 +1,7 @@
 #include <wrench_balancing/motion/trajectory.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -151,12 +152,10 @@ struct TrajectoryBuilder {
   };
 
   // Feasible sddot interval on grid interval [k, k+1] entered at state x: |a u + b x| <= A at
-  // both ends (at the far end the state is x + 2 delta u), and x + 2 delta u >= 0. With
-  // `stop_when_empty`, an empty interval is returned as soon as it is known to be empty (its
-  // bounds then are not the final ones; only for callers that ask whether it is empty).
+  // both ends (at the far end the state is x + 2 delta u), and x + 2 delta u >= 0.
   static Bounds accel_bounds(const JointVector& a0, const JointVector& b0, const JointVector& a1,
-                             const JointVector& b1, const JointVector& A, double x, double delta,
-                             bool stop_when_empty = false) noexcept {
+                             const JointVector& b1, const JointVector& A, double x,
+                             double delta) noexcept {
     Bounds r{-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
     const auto add = [&r](double coeff, double offset, double limit) {
       // limit >= |coeff u + offset|
@@ -174,28 +173,67 @@ struct TrajectoryBuilder {
     for (int j = 0; j < A.size(); ++j) {
       add(a0[j], b0[j] * x, A[j]);
       add(a1[j] + 2.0 * delta * b1[j], b1[j] * x, A[j]);
-      // lo only grows and hi only shrinks: once empty, the interval stays empty.
-      if (stop_when_empty && !(r.lo <= r.hi)) return r;
     }
     r.lo = std::max(r.lo, -x / (2.0 * delta));
     return r;
   }
 
-  // 60 halvings of [lo, hi] towards the largest state `ok` accepts; returns lo. Stops early,
-  // with the same answer, once the midpoint rounds to an end (lo and hi adjacent doubles): from
-  // there on the remaining halvings would repeat the same test and leave lo as it is.
-  template <class Ok>
-  static double bisect(double lo, double hi, const Ok& ok) {
-    for (int it = 0; it < 60; ++it) {
-      const double mid = 0.5 * (lo + hi);
-      if (mid == lo) break;
-      if (mid == hi) {
-        if (ok(mid)) lo = mid;
-        break;
+  // The largest state x in [0, x_max] at which accel_bounds(a0, b0, a1, b1, A, x, delta) is
+  // not empty and, when `next` is given, its lo also reaches no higher than *next at the far end
+  // (x + 2 delta lo <= *next: the backward pass). Each bound on u is a line p + q x: lower lines
+  // (u >= p + q x) and upper lines (u <= p + q x). Their max is convex and their min concave in
+  // x, so the states that leave u an interval form [0, x*], and x* is where the highest lower
+  // line meets the lowest upper one (where bisection took 60 halvings of the same test).
+  static double largest_state(const JointVector& a0, const JointVector& b0, const JointVector& a1,
+                              const JointVector& b1, const JointVector& A, double delta,
+                              double x_max, const double* next = nullptr) noexcept {
+    struct Line {
+      double p, q;
+    };
+    std::array<Line, 2 * kMaxArmJoints + 1> lower{}, upper{};
+    std::size_t n_lower = 0, n_upper = 0;
+    double x_cap = x_max;
+    const auto add = [&](double coeff, double slope, double limit) {
+      // limit >= |coeff u + slope x|, as accel_bounds' add
+      if (std::abs(coeff) > 1e-12) {
+        const double q = -slope / coeff;
+        const double p = limit / std::abs(coeff);
+        lower[n_lower++] = {-p, q};
+        upper[n_upper++] = {p, q};
+      } else if (slope != 0.0) {
+        x_cap = std::min(x_cap, limit / std::abs(slope));
       }
-      (ok(mid) ? lo : hi) = mid;
+    };
+    for (int j = 0; j < A.size(); ++j) {
+      add(a0[j], b0[j], A[j]);
+      add(a1[j] + 2.0 * delta * b1[j], b1[j], A[j]);
     }
-    return lo;
+    lower[n_lower++] = {0.0, -1.0 / (2.0 * delta)};  // x + 2 delta u >= 0
+    if (next != nullptr) {
+      upper[n_upper++] = {(*next * (1.0 + 1e-12) + 1e-15) / (2.0 * delta), -1.0 / (2.0 * delta)};
+    }
+    // Newton's method on the concave gap g(x) = min upper - max lower from x_cap down: the two
+    // lines active at x bound g from above, so their crossing lies in [x*, x); each step moves
+    // to another piece of g, so a few steps end it.
+    double x = x_cap;
+    for (std::size_t step = 0; step <= n_lower + n_upper; ++step) {
+      const Line* l = &lower[0];
+      const Line* h = &upper[0];
+      for (std::size_t i = 1; i < n_lower; ++i) {
+        if (lower[i].p + lower[i].q * x > l->p + l->q * x) l = &lower[i];
+      }
+      for (std::size_t j = 1; j < n_upper; ++j) {
+        if (upper[j].p + upper[j].q * x < h->p + h->q * x) h = &upper[j];
+      }
+      if (h->p + h->q * x >= l->p + l->q * x) return x;
+      // Not closing towards smaller x: empty at every state in [0, x].
+      if (!(l->q > h->q)) return 0.0;
+      const double crossing = (h->p - l->p) / (l->q - h->q);
+      if (!(crossing > 0.0)) return 0.0;
+      if (!(crossing < x)) return crossing;  // rounding: the crossing itself
+      x = crossing;
+    }
+    return x;
   }
 
   static JointTrajectory build(const std::vector<JointVector>& q,
@@ -251,26 +289,15 @@ struct TrajectoryBuilder {
       }
       if (L > 1e-15)
         x_max = std::min(x_max, (opt.max_sliding_speed / L) * (opt.max_sliding_speed / L));
-      // Acceleration-feasible states form an interval [0, x*]; bisect for x*.
+      // Acceleration-feasible states form an interval [0, x*].
       const std::size_t k1 = std::min(k + 1, K);
-      const auto feasible = [&](double x) {
-        const Bounds r = accel_bounds(a[k], b[k], a[k1], b[k1], A, x, delta, true);
-        return r.lo <= r.hi;
-      };
-      if (!feasible(x_max)) x_max = bisect(0.0, x_max, feasible);
-      mvc[k] = x_max;
+      mvc[k] = largest_state(a[k], b[k], a[k1], b[k1], A, delta, x_max);
     }
     // Backward pass: largest controllable state (able to stop at the end).
     std::vector<double> xb(K + 1);
     xb[K] = 0.0;
     for (std::size_t k = K; k-- > 0;) {
-      const auto ok = [&](double x) {
-        const Bounds r = accel_bounds(a[k], b[k], a[k + 1], b[k + 1], A, x, delta, true);
-        return r.lo <= r.hi && x + 2.0 * delta * r.lo <= xb[k + 1] * (1.0 + 1e-12) + 1e-15;
-      };
-      double x = mvc[k];
-      if (!ok(x)) x = bisect(0.0, x, ok);
-      xb[k] = x;
+      xb[k] = largest_state(a[k], b[k], a[k + 1], b[k + 1], A, delta, mvc[k], &xb[k + 1]);
     }
     // Forward pass: as fast as the limits and the controllable set allow.
     tr.x_.assign(K + 1, 0.0);
