@@ -99,7 +99,7 @@ ReplanSetup& setup() {
 void plan_from_estimate(benchmark::State& state, pipeline::StandardPlanner& planner) {
   const auto& request = setup().requests[static_cast<std::size_t>(state.range(0))];
   std::size_t ok = 0, runs = 0, cut = 0;
-  double optimize_ms = 0.0, dmg_ms = 0.0, motion_ms = 0.0;
+  double optimize_ms = 0.0, dmg_ms = 0.0, motion_ms = 0.0, starts = 0.0, evaluations = 0.0;
   for (auto _ : state) {
     const auto plan = planner.plan(request);
     benchmark::DoNotOptimize(plan.get());
@@ -108,6 +108,8 @@ void plan_from_estimate(benchmark::State& state, pipeline::StandardPlanner& plan
     optimize_ms += plan->optimize_ms;
     dmg_ms += plan->dmg_ms;
     motion_ms += plan->motion_ms;
+    starts += planner.last_optimization().starts;
+    evaluations += planner.last_optimization().evaluations;
     ++runs;
   }
   const auto n = static_cast<double>(runs);
@@ -118,6 +120,9 @@ void plan_from_estimate(benchmark::State& state, pipeline::StandardPlanner& plan
   state.counters["dmg_ms"] = dmg_ms / n;
   state.counters["motion_ms"] = motion_ms / n;
   state.counters["cut"] = static_cast<double>(cut) / n;
+  // SLSQP runs and cost evaluations of Problem 1's last solve (the cut one when cut).
+  state.counters["slsqp_runs"] = starts / n;
+  state.counters["cost_evals"] = evaluations / n;
 }
 
 /// Optimise -> DMG + Algorithm 1 -> IK and trajectories -> execution plan, from a known COM
