@@ -15,14 +15,11 @@
 namespace wrench_balancing::mock {
 namespace {
 
-using backend::arm_name;
 using backend::CellTruth;
 using backend::Fault;
 using backend::FaultKind;
 using backend::ObjectEvent;
 using backend::SimCellConfig;
-using backend::SimComponent;
-using robot::ReturnType;
 using robot::Time;
 
 constexpr std::size_t idx(int i) { return static_cast<std::size_t>(i); }
@@ -30,117 +27,18 @@ constexpr std::size_t idx(int i) { return static_cast<std::size_t>(i); }
 }  // namespace
 
 struct MockCell::Impl {
-  struct ArmSim {
-    // Sized to the arm's joints at construction.
-    robot::JointVector q;
-    robot::JointVector qd;
-    robot::JointVector q_ref;
-    robot::JointVector qd_ref;
-    // A protective stop after a collision: the arm holds and refuses references from then on
-    // (a real controller needs an operator's reset).
-    bool stopped = false;
-  };
-  struct GripperSim {
-    robot::GripperMode mode = robot::GripperMode::kHolding;
-    double force = 20.0;
-    double target_force = 20.0;
-    Time done_at = -1.0;  // pending request completes then
-  };
-
-  class Arm final : public SimComponent<robot::Arm> {
-   public:
-    Arm(Impl& sim, int i, std::string name) : SimComponent(std::move(name)), sim_(sim), i_(i) {}
-    ReturnType read(robot::JointState& s) noexcept override {
-      if (!active()) return ReturnType::kError;
-      const ArmSim& a = sim_.arms[idx(i_)];
-      s.stamp = sim_.t;
-      s.position = a.q;
-      s.velocity = a.qd;
-      return ReturnType::kOk;
-    }
-    ReturnType write(const robot::JointCommand& c) noexcept override {
-      if (!active()) return ReturnType::kError;
-      const auto& chain = sim_.config.kinematics.chain(static_cast<planning::Arm>(i_));
-      ArmSim& a = sim_.arms[idx(i_)];
-      if (a.stopped) {
-        ++sim_.rejected_references;
-        return ReturnType::kError;
-      }
-      // within_limits() also refuses a reference without one value per joint.
-      const bool feed_forward = c.velocity.size() != 0;
-      if ((feed_forward && c.velocity.size() != chain.size()) || !chain.within_limits(c.position) ||
-          !c.position.allFinite() || !c.velocity.allFinite() ||
-          (c.position - a.q).cwiseAbs().maxCoeff() > sim_.config.max_reference_jump) {
-        ++sim_.rejected_references;
-        return ReturnType::kError;
-      }
-      a.q_ref = c.position;
-      a.qd_ref = feed_forward ? c.velocity : robot::JointVector::Zero(chain.size());
-      return ReturnType::kOk;
-    }
-    ReturnType hold() noexcept override {
-      ArmSim& a = sim_.arms[idx(i_)];
-      a.q_ref = a.q;
-      a.qd_ref.setZero(a.q.size());
-      return ReturnType::kOk;
-    }
-
-   private:
-    Impl& sim_;
-    int i_;
-  };
-
-  class Gripper final : public SimComponent<robot::Gripper> {
-   public:
-    Gripper(Impl& sim, int i, std::string name) : SimComponent(std::move(name)), sim_(sim), i_(i) {}
-    ReturnType read(robot::GripperState& s) noexcept override {
-      if (!active()) return ReturnType::kError;
-      const GripperSim& g = sim_.grippers[idx(i_)];
-      s.stamp = sim_.t;
-      s.busy = g.done_at >= 0.0;
-      s.mode = s.busy ? robot::GripperMode::kMoving : g.mode;
-      s.force = g.force;
-      s.width = sim_.config.tray.thickness;
-      return ReturnType::kOk;
-    }
-    ReturnType request_grip(double force) noexcept override { return request(force); }
-    ReturnType request_slide(double force) noexcept override { return request(force); }
-
-   private:
-    ReturnType request(double force) noexcept {
-      if (!active() || !std::isfinite(force) || force < sim_.config.gripper.min_grip_force ||
-          force > sim_.config.gripper.max_grip_force) {
-        return ReturnType::kError;
-      }
-      GripperSim& g = sim_.grippers[idx(i_)];
-      g.target_force = force;
-      g.done_at = sim_.t + sim_.config.gripper_latency;
-      return ReturnType::kOk;
-    }
-    Impl& sim_;
-    int i_;
-  };
-
-  explicit Impl(const SimCellConfig& c)
-      : config(c),
-        rng(c.seed),
-        arm_components{Arm(*this, 0, arm_name(c, 0) + " arm"),
-                       Arm(*this, 1, arm_name(c, 1) + " arm")},
-        gripper_components{Gripper(*this, 0, arm_name(c, 0) + " gripper"),
-                           Gripper(*this, 1, arm_name(c, 1) + " gripper")},
-        sensor_components{backend::SimWrenchSensor(sensors[0], arm_name(c, 0) + " F/T sensor"),
-                          backend::SimWrenchSensor(sensors[1], arm_name(c, 1) + " F/T sensor")},
-        tray_pose_component(vision) {}
+  Impl(const SimCellConfig& c, MockCell& cell) : config(c), rng(c.seed), parts(config, t, cell) {}
 
   SimCellConfig config;
   std::mt19937 rng;
   Time t = 0.0;
-  std::array<ArmSim, 2> arms{};
-  std::array<GripperSim, 2> grippers{};
-  std::array<backend::SensorChannel, 2> sensors{};
-  backend::VisionChannel vision;
+  backend::SimCellComponents parts;
+  // Shorthands for the parts' state.
+  std::array<backend::SimArmState, 2>& arms = parts.arms;
+  std::array<backend::SimGripperState, 2>& grippers = parts.grippers;
+  std::array<backend::SensorChannel, 2>& sensors = parts.sensors;
+  backend::VisionChannel& vision = parts.vision;
   std::size_t next_event = 0;
-  std::size_t rejected_references = 0;
   CellTruth truth;
   /// A pair that may collide (gripper 0/1 and an object by name; gripper -1: the two grippers)
   /// and whether it touched on the last step.
@@ -150,11 +48,6 @@ struct MockCell::Impl {
     bool touching = false;
   };
   std::vector<ContactPair> contact_pairs;
-  std::array<Arm, 2> arm_components;
-  std::array<Gripper, 2> gripper_components;
-  std::array<backend::SimWrenchSensor, 2> sensor_components;
-  backend::SimTrayCamera tray_pose_component;
-  std::unique_ptr<backend::SimClock> clock;
   RigidTransform X_TB = RigidTransform::Identity();  // inverse of the true tray pose
   std::array<RigidTransform, 2> X_BS{RigidTransform::Identity(), RigidTransform::Identity()};
   std::array<RigidTransform, 2> X_TG{RigidTransform::Identity(), RigidTransform::Identity()};
@@ -195,37 +88,18 @@ struct MockCell::Impl {
   }
 
   void step_arms(double dt) {
-    const double alpha = 1.0 - std::exp(-dt / std::max(config.arm_time_constant, 1e-9));
-    for (auto& a : arms) {
-      const robot::JointVector q_old = a.q;
-      a.q += alpha * (a.q_ref - a.q);
-      a.qd = (a.q - q_old) / dt;
-    }
+    for (auto& a : arms) a.follow_reference(dt, config.arm_time_constant);
   }
 
   void step_grippers() {
-    for (auto& g : grippers) {
-      if (g.done_at >= 0.0 && t >= g.done_at) {
-        g.force = g.target_force;
-        g.done_at = -1.0;
-        if (g.force >= config.hold_force_min) {
-          g.mode = robot::GripperMode::kHolding;
-        } else if (g.force <= config.slide_force_max && g.force > 0.0) {
-          g.mode = robot::GripperMode::kSliding;
-        } else if (g.force == 0.0) {
-          g.mode = robot::GripperMode::kOpen;
-        } else {
-          g.mode = robot::GripperMode::kHolding;  // between: treated as a (weak) hold
-        }
-      }
-    }
+    for (auto& g : grippers) g.complete_if_due(t, config);
   }
 
   void step_contacts(double dt) {
     bool any_sliding = false;
     int holding = 0;
     for (int i = 0; i < 2; ++i) {
-      const GripperSim& g = grippers[idx(i)];
+      const backend::SimGripperState& g = grippers[idx(i)];
       const Vector3 p = X_TG[idx(i)].translation();
       const Vector3 z_G = X_TG[idx(i)].linear().col(2);
       auto& contact = truth.contacts[idx(i)];
@@ -295,7 +169,7 @@ struct MockCell::Impl {
                                                   " touched object '" + object + "'") +
                                " at t = " + std::to_string(t) + " s";
         for (int i = 0; i < 2; ++i) {
-          ArmSim& a = arms[idx(i)];
+          backend::SimArmState& a = arms[idx(i)];
           const bool involved = gripper < 0 || gripper == i;
           const bool moving =
               (a.q_ref - a.q).cwiseAbs().maxCoeff() > 1e-9 || a.qd.cwiseAbs().maxCoeff() > 1e-9;
@@ -385,31 +259,15 @@ struct MockCell::Impl {
 };
 
 MockCell::MockCell(const SimCellConfig& config)
-    : impl_((config.validate(), std::make_unique<Impl>(config))) {  // validated before use
+    : impl_((config.validate(), std::make_unique<Impl>(config, *this))) {  // validated before use
   Impl& s = *impl_;
-  s.clock = std::make_unique<backend::SimClock>(*this);
   s.truth.objects = config.objects;
   std::sort(s.config.events.begin(), s.config.events.end(),
             [](const ObjectEvent& a, const ObjectEvent& b) { return a.t < b.t; });
-  // Put each arm on its initial grasp by IK (both flips tried, nearest a neutral seed).
+  // Put each arm on its initial grasp by IK (both flips tried, nearest its preferred posture).
   for (int i = 0; i < 2; ++i) {
-    const auto arm = static_cast<planning::Arm>(i);
-    const auto& grasp = config.initial_grasps[idx(i)];
-    if (!config.tray.outline.contains(grasp.p_T)) {
-      throw_invalid_argument(
-          "SimCellConfig", "initial_grasps[" + std::to_string(i) + "]",
-          "(" + std::to_string(grasp.p_T.x()) + ", " + std::to_string(grasp.p_T.y()) + ")",
-          "must lie on the tray");
-    }
-    const motion::GraspIkResult ik =
-        backend::joints_at_grasp(config.kinematics, arm, grasp, config.X_BT, config.tray.thickness);
-    if (!ik.ok()) {
-      throw_invalid_argument("SimCellConfig", "initial_grasps[" + std::to_string(i) + "]",
-                             "unreachable", "no IK solution for this grasp at this tray pose");
-    }
-    s.arms[idx(i)].q = s.arms[idx(i)].q_ref = ik.q;
-    s.arms[idx(i)].qd = s.arms[idx(i)].qd_ref = robot::JointVector::Zero(ik.q.size());
-    s.truth.contacts[idx(i)] = grasp;
+    s.arms[idx(i)].start_at(backend::initial_joints(config, i));
+    s.truth.contacts[idx(i)] = config.initial_grasps[idx(i)];
   }
   s.X_TB = config.X_BT.inverse();
   s.update_kinematics();
@@ -421,18 +279,7 @@ MockCell::MockCell(const SimCellConfig& config)
 
 MockCell::~MockCell() = default;
 
-robot::Cell MockCell::cell() {
-  Impl& s = *impl_;
-  robot::Cell c;
-  for (std::size_t i = 0; i < 2; ++i) {
-    c.arms[i] = &s.arm_components[i];
-    c.grippers[i] = &s.gripper_components[i];
-    c.sensors[i] = &s.sensor_components[i];
-  }
-  c.tray_pose = &s.tray_pose_component;
-  c.clock = s.clock.get();
-  return c;
-}
+robot::Cell MockCell::cell() { return impl_->parts.cell(); }
 
 void MockCell::advance_to(robot::Time t) {
   Impl& s = *impl_;

@@ -24,12 +24,9 @@ using backend::CellTruth;
 using backend::FaultKind;
 using backend::ObjectEvent;
 using backend::SimCellConfig;
-using backend::SimComponent;
-using robot::ReturnType;
 using robot::Time;
 
 constexpr std::size_t idx(int i) { return static_cast<std::size_t>(i); }
-using backend::arm_name;
 
 // MuJoCo's default error handler waits for a key press and exits; a library must not. An error
 // inside mj_step is a bug of the generated model (e.g. a stack overflow): report and abort.
@@ -95,30 +92,6 @@ RigidTransform interpolate(const RigidTransform& A, const RigidTransform& B, dou
 }  // namespace
 
 struct MujocoCell::Impl {
-  struct ArmSim {
-    // Sized to the arm's joints at construction.
-    robot::JointVector q;
-    robot::JointVector qd;
-    robot::JointVector q_ref;
-    robot::JointVector qd_ref;
-    RigidTransform X_BS = RigidTransform::Identity();  // sensor frame from the joints (FK)
-  };
-  struct GripperSim {
-    robot::GripperMode mode = robot::GripperMode::kHolding;
-    double force = 20.0;
-    double target_force = 20.0;
-    Time done_at = -1.0;  // pending request completes then
-    Time requested_at = 0.0;
-    double start_force = 20.0;  // force when the pending request was made
-    /// The force the fingers apply now: it changes linearly while a request is carried out (a
-    /// step change would lock the impact's friction forces into the tray, docs/mujoco.md).
-    double applied_force(Time now) const noexcept {
-      if (done_at < 0.0) return force;
-      const double span = done_at - requested_at;
-      const double s = span > 0.0 ? std::clamp((now - requested_at) / span, 0.0, 1.0) : 1.0;
-      return start_force + s * (target_force - start_force);
-    }
-  };
   // Model indices of one gripper.
   struct GripperIds {
     int flange_mocap = -1, tool = -1, finger = -1;
@@ -142,88 +115,12 @@ struct MujocoCell::Impl {
     int tray_contacts = 0;
   };
 
-  class Arm final : public SimComponent<robot::Arm> {
-   public:
-    Arm(Impl& sim, int i, std::string name) : SimComponent(std::move(name)), sim_(sim), i_(i) {}
-    ReturnType read(robot::JointState& s) noexcept override {
-      if (!active()) return ReturnType::kError;
-      const ArmSim& a = sim_.arms[idx(i_)];
-      s.stamp = sim_.t;
-      s.position = a.q;
-      s.velocity = a.qd;
-      return ReturnType::kOk;
-    }
-    ReturnType write(const robot::JointCommand& c) noexcept override {
-      if (!active()) return ReturnType::kError;
-      const auto& chain = sim_.config.kinematics.chain(static_cast<planning::Arm>(i_));
-      ArmSim& a = sim_.arms[idx(i_)];
-      // within_limits() also refuses a reference without one value per joint.
-      const bool feed_forward = c.velocity.size() != 0;
-      if ((feed_forward && c.velocity.size() != chain.size()) || !chain.within_limits(c.position) ||
-          !c.position.allFinite() || !c.velocity.allFinite() ||
-          (c.position - a.q).cwiseAbs().maxCoeff() > sim_.config.max_reference_jump) {
-        return ReturnType::kError;
-      }
-      a.q_ref = c.position;
-      a.qd_ref = feed_forward ? c.velocity : robot::JointVector::Zero(chain.size());
-      return ReturnType::kOk;
-    }
-    ReturnType hold() noexcept override {
-      ArmSim& a = sim_.arms[idx(i_)];
-      a.q_ref = a.q;
-      a.qd_ref.setZero(a.q.size());
-      return ReturnType::kOk;
-    }
-
-   private:
-    Impl& sim_;
-    int i_;
-  };
-
-  class Gripper final : public SimComponent<robot::Gripper> {
-   public:
-    Gripper(Impl& sim, int i, std::string name) : SimComponent(std::move(name)), sim_(sim), i_(i) {}
-    ReturnType read(robot::GripperState& s) noexcept override {
-      if (!active()) return ReturnType::kError;
-      const GripperSim& g = sim_.grippers[idx(i_)];
-      s.stamp = sim_.t;
-      s.busy = g.done_at >= 0.0;
-      s.mode = s.busy ? robot::GripperMode::kMoving : g.mode;
-      s.force = g.applied_force(sim_.t);
-      s.width = sim_.finger_opening(i_);
-      return ReturnType::kOk;
-    }
-    ReturnType request_grip(double force) noexcept override { return request(force); }
-    ReturnType request_slide(double force) noexcept override { return request(force); }
-
-   private:
-    ReturnType request(double force) noexcept {
-      if (!active() || !std::isfinite(force) || force < sim_.config.gripper.min_grip_force ||
-          force > sim_.config.gripper.max_grip_force) {
-        return ReturnType::kError;
-      }
-      GripperSim& g = sim_.grippers[idx(i_)];
-      g.start_force = g.applied_force(sim_.t);
-      g.requested_at = sim_.t;
-      g.target_force = force;
-      g.done_at = sim_.t + sim_.config.gripper_latency;
-      return ReturnType::kOk;
-    }
-    Impl& sim_;
-    int i_;
-  };
-
-  Impl(const SimCellConfig& c, const MujocoOptions& o)
+  Impl(const SimCellConfig& c, const MujocoOptions& o, MujocoCell& cell)
       : config(c),
         options(o),
         rng(c.seed),
-        arm_components{Arm(*this, 0, arm_name(c, 0) + " arm"),
-                       Arm(*this, 1, arm_name(c, 1) + " arm")},
-        gripper_components{Gripper(*this, 0, arm_name(c, 0) + " gripper"),
-                           Gripper(*this, 1, arm_name(c, 1) + " gripper")},
-        sensor_components{backend::SimWrenchSensor(sensors[0], arm_name(c, 0) + " F/T sensor"),
-                          backend::SimWrenchSensor(sensors[1], arm_name(c, 1) + " F/T sensor")},
-        tray_pose_component(vision) {}
+        parts(config, t, cell,
+              {[this] { return finger_opening(0); }, [this] { return finger_opening(1); }}) {}
 
   SimCellConfig config;
   MujocoOptions options;
@@ -240,17 +137,16 @@ struct MujocoCell::Impl {
   std::array<GripperIds, 2> ids{};
   std::vector<ObjectSlot> slots;
   std::vector<std::size_t> event_slot;  // slot of each add event (events sorted by time)
-  std::array<ArmSim, 2> arms{};
-  std::array<GripperSim, 2> grippers{};
-  std::array<backend::SensorChannel, 2> sensors{};
-  backend::VisionChannel vision;
+  backend::SimCellComponents parts;
+  // Shorthands for the parts' state.
+  std::array<backend::SimArmState, 2>& arms = parts.arms;
+  std::array<backend::SimGripperState, 2>& grippers = parts.grippers;
+  std::array<backend::SensorChannel, 2>& sensors = parts.sensors;
+  backend::VisionChannel& vision = parts.vision;
+  std::array<RigidTransform, 2> X_BS{RigidTransform::Identity(),
+                                     RigidTransform::Identity()};  // sensor frames by FK
   std::size_t next_event = 0;
   CellTruth truth;
-  std::array<Arm, 2> arm_components;
-  std::array<Gripper, 2> gripper_components;
-  std::array<backend::SimWrenchSensor, 2> sensor_components;
-  backend::SimTrayCamera tray_pose_component;
-  std::unique_ptr<backend::SimClock> clock;
   // TCP (frame G) in each arm's sensor frame S.
   std::array<RigidTransform, 2> X_SG{RigidTransform::Identity(), RigidTransform::Identity()};
   RigidTransform X_BT = RigidTransform::Identity();  // simulated tray pose now
@@ -272,7 +168,7 @@ struct MujocoCell::Impl {
   // settling, the force rises from zero over the first two thirds of the settling time.
   void apply_grip_controls() {
     for (int i = 0; i < 2; ++i) {
-      const GripperSim& g = grippers[idx(i)];
+      const backend::SimGripperState& g = grippers[idx(i)];
       double force = g.applied_force(t);
       if (settling) {
         const double ramp = 2.0 / 3.0 * options.settle_time;
@@ -322,38 +218,17 @@ struct MujocoCell::Impl {
   }
 
   void step_arms(double dt) {
-    const double alpha = 1.0 - std::exp(-dt / std::max(config.arm_time_constant, 1e-9));
     for (int i = 0; i < 2; ++i) {
-      ArmSim& a = arms[idx(i)];
-      const robot::JointVector q_old = a.q;
-      a.q += alpha * (a.q_ref - a.q);
-      a.qd = (a.q - q_old) / dt;
-      a.X_BS = config.kinematics.arms[idx(i)].sensor_pose(a.q);
+      arms[idx(i)].follow_reference(dt, config.arm_time_constant);
+      X_BS[idx(i)] = config.kinematics.arms[idx(i)].sensor_pose(arms[idx(i)].q);
     }
   }
 
   void step_grippers() {
-    for (auto& g : grippers) {
-      if (g.done_at >= 0.0 && t >= g.done_at) {
-        g.force = g.target_force;
-        g.done_at = -1.0;
-        if (g.force >= config.hold_force_min) {
-          g.mode = robot::GripperMode::kHolding;
-        } else if (g.force <= config.slide_force_max && g.force > 0.0) {
-          g.mode = robot::GripperMode::kSliding;
-        } else if (g.force == 0.0) {
-          g.mode = robot::GripperMode::kOpen;
-        } else {
-          g.mode = robot::GripperMode::kHolding;  // between: treated as a (weak) hold
-        }
-      }
-    }
+    for (auto& g : grippers) g.complete_if_due(t, config);
   }
 
-  bool sliding(int arm) const {
-    const GripperSim& g = grippers[idx(arm)];
-    return g.mode == robot::GripperMode::kSliding && g.done_at < 0.0;
-  }
+  bool sliding(int arm) const { return grippers[idx(arm)].sliding(); }
 
   // kObjectSlides: the object moves on the tray while a gripper slides.
   void apply_object_slides(double dt) {
@@ -376,7 +251,7 @@ struct MujocoCell::Impl {
     for (int k = 1; k <= substeps; ++k) {
       const double s = static_cast<double>(k) / substeps;
       for (int i = 0; i < 2; ++i) {
-        const RigidTransform X = interpolate(X_BS_from[idx(i)], arms[idx(i)].X_BS, s);
+        const RigidTransform X = interpolate(X_BS_from[idx(i)], X_BS[idx(i)], s);
         const int mocap = ids[idx(i)].flange_mocap;
         const Eigen::Quaterniond q(X.linear());
         for (int a = 0; a < 3; ++a) d->mocap_pos[3 * mocap + a] = X.translation()[a];
@@ -606,7 +481,7 @@ struct MujocoCell::Impl {
     const RigidTransform X_B_tray = body_pose(d.get(), tray_body);
     const Vector3 n_B = X_B_tray.linear().col(2);
     const Vector3 mid_B = X_B_tray.translation() - 0.5 * config.tray.thickness * n_B;
-    return (mid_B - (arms[idx(arm)].X_BS * X_SG[idx(arm)]).translation()).dot(n_B);
+    return (mid_B - (X_BS[idx(arm)] * X_SG[idx(arm)]).translation()).dot(n_B);
   }
 
   Wrench measured_wrench(int arm) const {
@@ -670,7 +545,7 @@ struct MujocoCell::Impl {
       truth.t = t;
       apply_events();
     }
-    const std::array<RigidTransform, 2> X_BS_from{arms[0].X_BS, arms[1].X_BS};
+    const std::array<RigidTransform, 2> X_BS_from = X_BS;
     step_arms(dt);
     if (!settling) {
       step_grippers();
@@ -690,7 +565,8 @@ struct MujocoCell::Impl {
 };
 
 MujocoCell::MujocoCell(const SimCellConfig& config, const MujocoOptions& options)
-    : impl_((config.validate(), std::make_unique<Impl>(config, options))) {  // validated first
+    : impl_(
+          (config.validate(), std::make_unique<Impl>(config, options, *this))) {  // validated first
   if (!(options.timestep > 0.0) || options.timestep > config.physics_dt) {
     throw_invalid_argument("MujocoOptions", "timestep", options.timestep,
                            "must be positive and at most SimCellConfig::physics_dt");
@@ -736,38 +612,22 @@ MujocoCell::MujocoCell(const SimCellConfig& config, const MujocoOptions& options
   }
   Impl& s = *impl_;
   s.substeps = std::max(1, static_cast<int>(std::lround(config.physics_dt / options.timestep)));
-  s.clock = std::make_unique<backend::SimClock>(*this);
   std::stable_sort(s.config.events.begin(), s.config.events.end(),
                    [](const ObjectEvent& a, const ObjectEvent& b) { return a.t < b.t; });
 
   // Arms on their initial grasps by IK, as the mock.
   std::array<mjcf::GripperPlacement, 2> placements{};
   for (int i = 0; i < 2; ++i) {
-    const auto arm = static_cast<planning::Arm>(i);
-    const auto& grasp = config.initial_grasps[idx(i)];
-    if (!config.tray.outline.contains(grasp.p_T)) {
-      throw_invalid_argument(
-          "SimCellConfig", "initial_grasps[" + std::to_string(i) + "]",
-          "(" + std::to_string(grasp.p_T.x()) + ", " + std::to_string(grasp.p_T.y()) + ")",
-          "must lie on the tray");
-    }
-    const motion::GraspIkResult ik =
-        backend::joints_at_grasp(config.kinematics, arm, grasp, config.X_BT, config.tray.thickness);
-    if (!ik.ok()) {
-      throw_invalid_argument("SimCellConfig", "initial_grasps[" + std::to_string(i) + "]",
-                             "unreachable", "no IK solution for this grasp at this tray pose");
-    }
-    Impl::ArmSim& a = s.arms[idx(i)];
-    a.q = a.q_ref = ik.q;
-    a.qd = a.qd_ref = robot::JointVector::Zero(ik.q.size());
-    const motion::ArmKinematics& kinematics = config.kinematics.arm(arm);
-    a.X_BS = kinematics.sensor_pose(a.q);
+    backend::SimArmState& a = s.arms[idx(i)];
+    a.start_at(backend::initial_joints(config, i));
+    const motion::ArmKinematics& kinematics = config.kinematics.arm(static_cast<planning::Arm>(i));
+    s.X_BS[idx(i)] = kinematics.sensor_pose(a.q);
     s.X_SG[idx(i)] = kinematics.sensor_to_tcp();
-    s.truth.contacts[idx(i)] = grasp;
+    s.truth.contacts[idx(i)] = config.initial_grasps[idx(i)];
     mjcf::GripperPlacement& p = placements[idx(i)];
-    p.X_BS = a.X_BS;
+    p.X_BS = s.X_BS[idx(i)];
     p.X_SG = s.X_SG[idx(i)];
-    const Vector3 n_S = a.X_BS.linear().transpose() * config.X_BT.linear().col(2);
+    const Vector3 n_S = s.X_BS[idx(i)].linear().transpose() * config.X_BT.linear().col(2);
     p.upper_side = p.X_SG.linear().col(0).dot(n_S) >= 0.0 ? 1.0 : -1.0;
     p.normal_S = n_S;
   }
@@ -842,18 +702,7 @@ MujocoCell::MujocoCell(const SimCellConfig& config, const MujocoOptions& options
 
 MujocoCell::~MujocoCell() = default;
 
-robot::Cell MujocoCell::cell() {
-  Impl& s = *impl_;
-  robot::Cell c;
-  for (std::size_t i = 0; i < 2; ++i) {
-    c.arms[i] = &s.arm_components[i];
-    c.grippers[i] = &s.gripper_components[i];
-    c.sensors[i] = &s.sensor_components[i];
-  }
-  c.tray_pose = &s.tray_pose_component;
-  c.clock = s.clock.get();
-  return c;
-}
+robot::Cell MujocoCell::cell() { return impl_->parts.cell(); }
 
 void MujocoCell::advance_to(robot::Time t) {
   Impl& s = *impl_;

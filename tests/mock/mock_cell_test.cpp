@@ -228,10 +228,14 @@ TEST(MockCell, GripperRequestsTakeTheirLatency) {
   sim.advance_to(0.1);
   c.grippers[0]->read(g);
   EXPECT_TRUE(g.busy);
+  // The force goes linearly from 20 N to 4 N over the 0.3 s latency: a third of the way at 0.1 s.
+  EXPECT_NEAR(g.force, 20.0 - (20.0 - 4.0) * (g.stamp / 0.3), 1e-9);
+  EXPECT_GT(g.force, 4.0);
   sim.advance_to(0.35);
   c.grippers[0]->read(g);
   EXPECT_FALSE(g.busy);
   EXPECT_EQ(g.mode, robot::GripperMode::kSliding);
+  EXPECT_EQ(g.force, 4.0);
   EXPECT_EQ(c.grippers[0]->request_grip(25.0), ReturnType::kError);  // above 20 N
   EXPECT_FALSE(sim.truth().dropped) << sim.truth().failure;
 }

@@ -1,5 +1,6 @@
 // SimCellConfig::validate(), which both simulated cells call before they build anything: each
 // broken field is refused by name, NaN included (fail closed, never a silently disabled rule).
+#include <wrench_balancing/backend/cell_components.hpp>
 #include <wrench_balancing/mock/mock_cell.hpp>
 
 #include <gtest/gtest.h>
@@ -64,6 +65,45 @@ TEST(SimCellConfig, EveryBrokenFieldIsRefusedByName) {
     }
   }
   EXPECT_NO_THROW(SimCellConfig::paper_cell().validate());
+}
+
+TEST(SimArmState, FollowsAStepReferenceAsAFirstOrderLag) {
+  // q(t) = q_ref + (q0 - q_ref) exp(-t / tau), stepped exactly whatever the step.
+  backend::SimArmState arm;
+  arm.start_at(robot::JointVector::Zero(6));
+  arm.q_ref = robot::JointVector::Constant(6, 0.1);
+  const double tau = 0.01;
+  for (int k = 0; k < 3; ++k) arm.follow_reference(0.004, tau);
+  EXPECT_NEAR(arm.q[0], 0.1 * (1.0 - std::exp(-0.012 / tau)), 1e-12);
+  // The velocity is the last step's mean: the position change over 4 ms.
+  EXPECT_NEAR(arm.qd[0], 0.1 * (std::exp(-0.008 / tau) - std::exp(-0.012 / tau)) / 0.004, 1e-9);
+}
+
+TEST(SimGripperState, RequestsRampTheForceAndSetTheModeByTheThresholds) {
+  SimCellConfig config = SimCellConfig::paper_cell();
+  backend::SimGripperState g;  // holding at 20 N
+  EXPECT_FALSE(g.request(config.gripper.max_grip_force + 1.0, 1.0, config));
+  EXPECT_FALSE(g.request(std::nan(""), 1.0, config));
+  EXPECT_FALSE(g.busy());
+  ASSERT_TRUE(g.request(4.0, 1.0, config));  // a slide
+  EXPECT_TRUE(g.busy());
+  EXPECT_FALSE(g.sliding());
+  const double half = 1.0 + 0.5 * config.gripper_latency;
+  EXPECT_NEAR(g.applied_force(half), 12.0, 1e-12);
+  g.complete_if_due(half, config);
+  EXPECT_TRUE(g.busy());
+  g.complete_if_due(1.0 + config.gripper_latency, config);
+  EXPECT_FALSE(g.busy());
+  EXPECT_TRUE(g.sliding());
+  EXPECT_EQ(g.applied_force(5.0), 4.0);
+  // Between slide_force_max and hold_force_min: a weak hold; 0 N: open.
+  const double between = 0.5 * (config.slide_force_max + config.hold_force_min);
+  for (const auto& [force, mode] : {std::pair{between, robot::GripperMode::kHolding},
+                                    std::pair{0.0, robot::GripperMode::kOpen}}) {
+    ASSERT_TRUE(g.request(force, 2.0, config));
+    g.complete_if_due(2.0 + config.gripper_latency, config);
+    EXPECT_EQ(g.mode, mode) << force;
+  }
 }
 
 }  // namespace

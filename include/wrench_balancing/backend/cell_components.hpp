@@ -3,7 +3,9 @@
 /// Pieces both simulated cells share (header-only, so the optional MuJoCo library needs nothing
 /// compiled into the sim library): the lifecycle of a simulated component, fault look-up, the
 /// wrist sensor's signal model (bias, bias drift, noise, spikes, NaN, dropout, stale samples,
-/// status faults, sample rate and stamps) and the camera's (noise, rate, dropout, offset).
+/// status faults, sample rate and stamps) and the camera's (noise, rate, dropout, offset), the
+/// arms' joint tracking and the grippers' requests, and the components over them
+/// (SimCellComponents).
 ///
 /// What each backend supplies is the noiseless reading: the mock synthesises it from the wrench
 /// each grasp carries in the tray's equilibrium (model/grasp_statics.hpp, through
@@ -11,9 +13,13 @@
 /// force/torque sensor and adds only the bias. The components that hand the streams to the
 /// Balancer (sensor, camera, clock) are the same for both cells too.
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
+#include <memory>
 #include <random>
 #include <string>
 #include <utility>
@@ -179,6 +185,228 @@ inline void sample_vision(VisionChannel& v, robot::Time t, const RigidTransform&
   out.covariance.setZero();
   out.covariance.diagonal().head<3>().setConstant(std::pow(config.vision_position_noise, 2));
   out.covariance.diagonal().tail<3>().setConstant(std::pow(config.vision_rotation_noise, 2));
+}
+
+/// One simulated arm's joints and reference. The joints follow the reference as a first-order
+/// lag (SimCellConfig::arm_time_constant), as a stiff position controller does.
+struct SimArmState {
+  robot::JointVector q, qd;          ///< joints now [rad, rad/s]
+  robot::JointVector q_ref, qd_ref;  ///< the last accepted reference
+  /// A protective stop (the mock's answer to a collision): the arm holds where it is and refuses
+  /// every reference from then on, as a real controller does until an operator resets it.
+  bool stopped = false;
+
+  /// At rest at joints q0, holding there.
+  void start_at(const robot::JointVector& q0) {
+    q = q_ref = q0;
+    qd = qd_ref = robot::JointVector::Zero(q0.size());
+  }
+  /// One step of dt [s] of q' = (q_ref - q) / time_constant (exact for a constant reference).
+  void follow_reference(double dt, double time_constant) noexcept {
+    const double alpha = 1.0 - std::exp(-dt / std::max(time_constant, 1e-9));
+    const robot::JointVector q_old = q;  // inline storage: no allocation
+    q += alpha * (q_ref - q);
+    qd = (q - q_old) / dt;
+  }
+};
+
+/// One simulated gripper's force and mode. A request takes SimCellConfig::gripper_latency; the
+/// force the fingers apply changes linearly meanwhile (a step change would lock the impact's
+/// friction forces into the tray in MuJoCo, docs/mujoco.md), and the mode follows the new force
+/// when the request completes.
+struct SimGripperState {
+  robot::GripperMode mode = robot::GripperMode::kHolding;
+  double force = 20.0;             ///< of the last completed request [N]
+  double target_force = 20.0;      ///< of the pending request [N]
+  double start_force = 20.0;       ///< applied when the pending request was made [N]
+  robot::Time requested_at = 0.0;  ///< when it was made
+  robot::Time done_at = -1.0;      ///< when it completes (< 0: no request pending)
+
+  bool busy() const noexcept { return done_at >= 0.0; }
+  bool sliding() const noexcept { return mode == robot::GripperMode::kSliding && !busy(); }
+  /// The force the fingers apply at time `now` [N].
+  double applied_force(robot::Time now) const noexcept {
+    if (!busy()) return force;
+    const double span = done_at - requested_at;
+    const double s = span > 0.0 ? std::clamp((now - requested_at) / span, 0.0, 1.0) : 1.0;
+    return start_force + s * (target_force - start_force);
+  }
+  /// Starts a request for `new_force` at time `now`; false, changing nothing, for a force
+  /// outside the gripper's range.
+  bool request(double new_force, robot::Time now, const SimCellConfig& config) noexcept {
+    if (!std::isfinite(new_force) || new_force < config.gripper.min_grip_force ||
+        new_force > config.gripper.max_grip_force) {
+      return false;
+    }
+    start_force = applied_force(now);
+    requested_at = now;
+    target_force = new_force;
+    done_at = now + config.gripper_latency;
+    return true;
+  }
+  /// Completes the pending request when it is due at time t: its force, and the mode that force
+  /// gives (SimCellConfig::hold_force_min, slide_force_max).
+  void complete_if_due(robot::Time t, const SimCellConfig& config) noexcept {
+    if (!busy() || t < done_at) return;
+    force = target_force;
+    done_at = -1.0;
+    if (force >= config.hold_force_min) {
+      mode = robot::GripperMode::kHolding;
+    } else if (force <= config.slide_force_max && force > 0.0) {
+      mode = robot::GripperMode::kSliding;
+    } else if (force == 0.0) {
+      mode = robot::GripperMode::kOpen;
+    } else {
+      mode = robot::GripperMode::kHolding;  // between: treated as a (weak) hold
+    }
+  }
+};
+
+/// An arm over its SimArmState: reads the joints, takes references within the joint limits and
+/// SimCellConfig::max_reference_jump of the joints (one value per joint, velocity optional),
+/// refuses everything once stopped.
+class SimArm final : public SimComponent<robot::Arm> {
+ public:
+  SimArm(std::string name, SimArmState& state, const motion::KinematicChain& chain,
+         const robot::Time& now, const SimCellConfig& config)
+      : SimComponent(std::move(name)),
+        state_(&state),
+        chain_(&chain),
+        now_(&now),
+        config_(&config) {}
+  robot::ReturnType read(robot::JointState& s) noexcept override {
+    if (!active()) return robot::ReturnType::kError;
+    s.stamp = *now_;
+    s.position = state_->q;
+    s.velocity = state_->qd;
+    return robot::ReturnType::kOk;
+  }
+  robot::ReturnType write(const robot::JointCommand& c) noexcept override {
+    if (!active() || state_->stopped) return robot::ReturnType::kError;
+    // within_limits() also refuses a reference without one value per joint.
+    const bool feed_forward = c.velocity.size() != 0;
+    if ((feed_forward && c.velocity.size() != chain_->size()) ||
+        !chain_->within_limits(c.position) || !c.position.allFinite() || !c.velocity.allFinite() ||
+        (c.position - state_->q).cwiseAbs().maxCoeff() > config_->max_reference_jump) {
+      return robot::ReturnType::kError;
+    }
+    state_->q_ref = c.position;
+    state_->qd_ref = feed_forward ? c.velocity : robot::JointVector::Zero(chain_->size());
+    return robot::ReturnType::kOk;
+  }
+  robot::ReturnType hold() noexcept override {
+    state_->q_ref = state_->q;
+    state_->qd_ref.setZero(state_->q.size());
+    return robot::ReturnType::kOk;
+  }
+
+ private:
+  SimArmState* state_;
+  const motion::KinematicChain* chain_;
+  const robot::Time* now_;
+  const SimCellConfig* config_;
+};
+
+/// A gripper over its SimGripperState: reports the applied force and the fingers' opening
+/// (`width`, e.g. measured by the physics; by default the tray's thickness, closed on it).
+class SimGripper final : public SimComponent<robot::Gripper> {
+ public:
+  SimGripper(std::string name, SimGripperState& state, const robot::Time& now,
+             const SimCellConfig& config, std::function<double()> width = {})
+      : SimComponent(std::move(name)),
+        state_(&state),
+        now_(&now),
+        config_(&config),
+        width_(std::move(width)) {}
+  robot::ReturnType read(robot::GripperState& s) noexcept override {
+    if (!active()) return robot::ReturnType::kError;
+    s.stamp = *now_;
+    s.busy = state_->busy();
+    s.mode = s.busy ? robot::GripperMode::kMoving : state_->mode;
+    s.force = state_->applied_force(*now_);
+    s.width = width_ ? width_() : config_->tray.thickness;
+    return robot::ReturnType::kOk;
+  }
+  robot::ReturnType request_grip(double force) noexcept override { return request(force); }
+  robot::ReturnType request_slide(double force) noexcept override { return request(force); }
+
+ private:
+  robot::ReturnType request(double force) noexcept {
+    return active() && state_->request(force, *now_, *config_) ? robot::ReturnType::kOk
+                                                               : robot::ReturnType::kError;
+  }
+  SimGripperState* state_;
+  const robot::Time* now_;
+  const SimCellConfig* config_;
+  std::function<double()> width_;
+};
+
+/// What a simulated cell keeps of its arms, grippers and streams, and the components it hands to
+/// the Balancer over them (cell()). Not movable: the components point into it.
+struct SimCellComponents {
+  /// @param config the cell's own copy (the components keep pointers to it)
+  /// @param now the cell's clock [s]
+  /// @param widths per gripper, the fingers' opening when the backend measures it
+  SimCellComponents(const SimCellConfig& config, const robot::Time& now, SimulatedCell& cell,
+                    std::array<std::function<double()>, 2> widths = {})
+      : arm_components{SimArm(arm_name(config, 0) + " arm", arms[0],
+                              config.kinematics.chain(planning::Arm::kFirst), now, config),
+                       SimArm(arm_name(config, 1) + " arm", arms[1],
+                              config.kinematics.chain(planning::Arm::kSecond), now, config)},
+        gripper_components{SimGripper(arm_name(config, 0) + " gripper", grippers[0], now, config,
+                                      std::move(widths[0])),
+                           SimGripper(arm_name(config, 1) + " gripper", grippers[1], now, config,
+                                      std::move(widths[1]))},
+        sensor_components{SimWrenchSensor(sensors[0], arm_name(config, 0) + " F/T sensor"),
+                          SimWrenchSensor(sensors[1], arm_name(config, 1) + " F/T sensor")},
+        camera(vision),
+        clock(cell) {}
+  SimCellComponents(const SimCellComponents&) = delete;
+  SimCellComponents& operator=(const SimCellComponents&) = delete;
+
+  /// The interfaces of robot/interfaces.hpp over these components.
+  robot::Cell cell() {
+    robot::Cell c;
+    for (std::size_t i = 0; i < 2; ++i) {
+      c.arms[i] = &arm_components[i];
+      c.grippers[i] = &gripper_components[i];
+      c.sensors[i] = &sensor_components[i];
+    }
+    c.tray_pose = &camera;
+    c.clock = &clock;
+    return c;
+  }
+
+  std::array<SimArmState, 2> arms{};
+  std::array<SimGripperState, 2> grippers{};
+  std::array<SensorChannel, 2> sensors{};
+  VisionChannel vision;
+  std::array<SimArm, 2> arm_components;
+  std::array<SimGripper, 2> gripper_components;
+  std::array<SimWrenchSensor, 2> sensor_components;
+  SimTrayCamera camera;
+  SimClock clock;
+};
+
+/// The joints of arm `arm` at its initial grasp (SimCellConfig::initial_grasps) by IK.
+/// @throws std::invalid_argument naming the grasp when it is off the tray or unreachable
+inline robot::JointVector initial_joints(const SimCellConfig& config, int arm) {
+  const auto& grasp = config.initial_grasps[static_cast<std::size_t>(arm)];
+  const std::string field = "initial_grasps[" + std::to_string(arm) + "]";
+  if (!config.tray.outline.contains(grasp.p_T)) {
+    throw_invalid_argument(
+        "SimCellConfig", field,
+        "(" + std::to_string(grasp.p_T.x()) + ", " + std::to_string(grasp.p_T.y()) + ")",
+        "must lie on the tray");
+  }
+  const motion::GraspIkResult ik =
+      joints_at_grasp(config.kinematics, static_cast<planning::Arm>(arm), grasp, config.X_BT,
+                      config.tray.thickness);
+  if (!ik.ok()) {
+    throw_invalid_argument("SimCellConfig", field, "unreachable",
+                           "no IK solution for this grasp at this tray pose");
+  }
+  return ik.q;
 }
 
 }  // namespace wrench_balancing::backend
