@@ -84,9 +84,15 @@ StandardPlanner::StandardPlanner(const StandardPlannerConfig& config)
     throw_invalid_argument("StandardPlannerConfig", "object_clearance", config_.object_clearance,
                            "must be non-negative and finite");
   }
-  object_clearances_.assign(config_.known_objects.size(), config_.object_clearance);
-  objects_.add_objects(config_.known_objects, config_.object_clearance);
+  set_known_objects(config_.known_objects);
   reach_regions_ = config_.regions;
+}
+
+void StandardPlanner::set_known_objects(const std::vector<model::PlacedObject>& objects) {
+  config_.known_objects = objects;
+  object_clearances_.assign(objects.size(), config_.object_clearance);
+  objects_ = planning::ObstacleSet{};
+  objects_.add_objects(objects, config_.object_clearance);
 }
 
 double StandardPlanner::grasp_search_distance() const noexcept {

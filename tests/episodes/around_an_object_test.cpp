@@ -9,8 +9,10 @@
 #include <string>
 #include <vector>
 
+#include <wrench_balancing/pipeline/standard_planner.hpp>
 #include <wrench_balancing/scenario/scenario.hpp>
 #include <wrench_balancing/sim/episode.hpp>
+#include <wrench_balancing/sim/run_configuration.hpp>
 
 namespace wrench_balancing::sim {
 namespace {
@@ -123,6 +125,30 @@ TEST(AroundAnObject, ExecutedPathsKeepTheFingersClearOfTheShaker) {
   RecordProperty("closest_tip_to_shaker_mm", std::to_string(1000.0 * closest_gap));
   // The move balanced the tray.
   EXPECT_LT(ep.final_truth.wrenches.tau_e.norm(), 0.5 * ep.initial_truth.wrenches.tau_e.norm());
+}
+
+TEST(AroundAnObject, APlannerThatIsNotToldOfTheShakerRunsIntoItAndTheMockSaysSo) {
+  // The same example with a planner that does not know the objects: the mock's own collision
+  // check (finger and palm footprints against the objects) stops the arm. Told of them later
+  // (set_known_objects), the same planner goes around as in the test above.
+  const scenario::Scenario s = scenario::load_scenario_file(
+      std::string(WRENCH_BALANCING_SOURCE_DIR) + "/examples/scenarios/around_an_object.yaml");
+  pipeline::StandardPlannerConfig blind = configure(s).planner;
+  blind.known_objects.clear();
+  pipeline::StandardPlanner planner(blind);
+  EpisodeOptions options;
+  options.stop_when_done = true;
+  const EpisodeResult ran_into = run_episode(s, planner, options);
+  EXPECT_GE(ran_into.final_truth.collisions, 1);
+  EXPECT_NE(ran_into.final_truth.last_collision.find("salt shaker"), std::string::npos)
+      << ran_into.final_truth.last_collision;
+
+  planner.set_known_objects(s.objects);
+  EXPECT_EQ(planner.objects().size(), s.objects.size());
+  const EpisodeResult around = run_episode(s, planner, options);
+  ASSERT_FALSE(around.requests.empty());
+  EXPECT_EQ(around.requests.front().report.outcome, pipeline::BalanceOutcome::kBalanced);
+  EXPECT_EQ(around.final_truth.collisions, 0) << around.final_truth.last_collision;
 }
 
 }  // namespace

@@ -74,15 +74,20 @@ TEST_P(RandomEpisodes, SeededEpisodesNeverExceedAPayload) {
   const std::uint32_t last_seed = first_seed + 24;
   const model::ArmLoadLimits limits;  // the YuMi's: 0.5 kg less the gripper; torque as documented
   const scenario::Scenario first = random_scenario(first_seed, limits);
-  pipeline::StandardPlanner planner(configure(first).planner);  // one DMG for every episode
+  // One DMG for every episode (same tray and gripper); each episode's objects are its own.
+  pipeline::StandardPlanner planner(configure(first).planner);
   int balanced = 0, rejected = 0, with_event = 0, changed_during_move = 0;
   double final_tau_max = 0.0;
   for (std::uint32_t seed = first_seed; seed <= last_seed; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     const scenario::Scenario s = random_scenario(seed, limits);
     if (!s.simulation.events.empty()) ++with_event;
+    planner.set_known_objects(s.objects);
     const EpisodeResult ep = run_episode(s, planner);
     ASSERT_FALSE(ep.dropped) << ep.final_truth.failure;
+    // The planner knows the objects on the tray at the start; the late box lands where no
+    // gripper passes in these seeds (objects put down later are not known to it).
+    EXPECT_EQ(ep.final_truth.collisions, 0) << ep.final_truth.last_collision;
     EXPECT_LE(ep.max_arm_force, limits.max_force);
     EXPECT_LE(ep.max_arm_torque, limits.max_torque);
     for (const RequestRecord& r : ep.requests) {

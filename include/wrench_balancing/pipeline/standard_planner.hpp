@@ -105,6 +105,10 @@ class StandardPlanner final : public BalancePlanner {
   /// The objects the planner avoids (StandardPlannerConfig::known_objects, grown by the last
   /// request's clearances).
   const planning::ObstacleSet& objects() const noexcept { return objects_; }
+  /// Replaces StandardPlannerConfig::known_objects: the objects on the tray changed (another
+  /// scenario on the same tray, or an object seen put down). The DMG does not depend on them, so
+  /// this is cheap; reuse one planner rather than building a DMG per tray load.
+  void set_known_objects(const std::vector<model::PlacedObject>& objects);
   /// Reach floods computed so far per arm (the cache keeps them while the pose holds).
   std::array<int, 2> reach_floods() const noexcept { return reach_cache_.floods(); }
 
