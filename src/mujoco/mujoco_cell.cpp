@@ -498,7 +498,7 @@ struct MujocoCell::Impl {
           sensors[idx(i)], i, t, config, rng,
           [&](const estimation::ToolParameters& tool) { return measured_wrench(i) + tool.bias_S; });
     }
-    backend::sample_vision(vision, t, X_BT, config, rng);
+    backend::sample_vision(vision, t, X_BT, truth.objects, config, rng);
   }
 
   // Each pad touches the tray at the corners of the part of its face that lies on the tray, as a

@@ -99,11 +99,14 @@ Balancer::Balancer(const robot::Cell& cell, BalancePlanner& planner, const Balan
 
 Balancer::~Balancer() = default;
 
+std::array<robot::Component*, 8> Balancer::components() const noexcept {
+  return {cell_.arms[0],    cell_.arms[1],    cell_.grippers[0], cell_.grippers[1],
+          cell_.sensors[0], cell_.sensors[1], cell_.tray_pose,   cell_.objects};
+}
+
 ReturnType Balancer::start() {
-  std::array<robot::Component*, 7> components{
-      cell_.arms[0],    cell_.arms[1],    cell_.grippers[0], cell_.grippers[1],
-      cell_.sensors[0], cell_.sensors[1], cell_.tray_pose};
-  for (robot::Component* c : components) {
+  for (robot::Component* c : components()) {
+    if (c == nullptr) continue;  // the optional object source
     if (c->lifecycle_state() == robot::LifecycleState::kUnconfigured &&
         c->configure() != ReturnType::kOk) {
       log_.record(cell_.clock->now(), EventKind::kInfo, "configure failed");
@@ -127,11 +130,8 @@ ReturnType Balancer::start() {
 ReturnType Balancer::stop() {
   hold_all();
   ReturnType result = ReturnType::kOk;
-  std::array<robot::Component*, 7> components{
-      cell_.arms[0],    cell_.arms[1],    cell_.grippers[0], cell_.grippers[1],
-      cell_.sensors[0], cell_.sensors[1], cell_.tray_pose};
-  for (robot::Component* c : components) {
-    if (c->deactivate() != ReturnType::kOk) result = ReturnType::kError;
+  for (robot::Component* c : components()) {
+    if (c != nullptr && c->deactivate() != ReturnType::kOk) result = ReturnType::kError;
   }
   return result;
 }
@@ -505,6 +505,11 @@ PlanRequest Balancer::make_request() {
   request.f_com = f_com_mean_.mean();
   request.q = {joints_[0].position, joints_[1].position};
   request.X_BT = tray_pose_.X_BT;
+  // What the camera sees on the tray now, when the cell has one (a shared snapshot: no copy).
+  robot::ObjectsSample seen;
+  if (cell_.objects != nullptr && cell_.objects->read(seen) == ReturnType::kOk) {
+    request.objects = std::move(seen.objects);
+  }
   if (options_.average_tray_pose && tray_position_mean_.n > 0 && tray_quaternion_sum_.norm() > 0) {
     Quaternion q;
     q.coeffs() = tray_quaternion_sum_.normalized();

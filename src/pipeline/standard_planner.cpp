@@ -272,6 +272,10 @@ std::unique_ptr<BalancePlan> StandardPlanner::plan(const PlanRequest& request) {
   if (!update_reach(request, *plan, reach_message)) {
     return fail(Status::kNoSolution, reach_message);
   }
+  if (request.objects != nullptr && request.objects != seen_objects_) {
+    set_known_objects(*request.objects);  // the camera's view replaces what we were told
+    seen_objects_ = request.objects;
+  }
   update_objects(request);
 
   // 1. Problem 1 (eq. 10), started from the current grasps among the other starts; or the

@@ -621,7 +621,8 @@ void parse_robot(const Reader& r, const YAML::Node& n, const std::string& path, 
 
 void parse_simulation(const Reader& r, const YAML::Node& n, const std::string& path, Scenario& s) {
   r.check_keys(n, path,
-               {"seed", "duration_s", "events", "force_noise", "torque_noise", "grasp_stiffness"});
+               {"seed", "duration_s", "events", "force_noise", "torque_noise", "grasp_stiffness",
+                "object_camera"});
   SimulationSection& sim = s.simulation;
   if (n["seed"]) {
     sim.seed = static_cast<std::uint32_t>(
@@ -633,6 +634,9 @@ void parse_simulation(const Reader& r, const YAML::Node& n, const std::string& p
   }
   if (n["torque_noise"]) {
     sim.torque_noise = r.non_negative(n["torque_noise"], Reader::join(path, "torque_noise"));
+  }
+  if (n["object_camera"]) {
+    sim.object_camera = r.boolean(n["object_camera"], Reader::join(path, "object_camera"));
   }
   if (n["grasp_stiffness"]) {
     const std::string gp = Reader::join(path, "grasp_stiffness");

@@ -81,6 +81,7 @@ backend::SimCellConfig cell_config_from(const scenario::Scenario& s,
   c.force_noise = s.simulation.force_noise;
   c.torque_noise = s.simulation.torque_noise;
   c.grasp_stiffness = s.simulation.grasp_stiffness;
+  c.object_camera = s.simulation.object_camera;
   c.seed = s.simulation.seed;
   c.payload = limits;
   for (std::size_t i = 0; i < 2; ++i) {

@@ -30,7 +30,7 @@ const std::map<std::string, std::set<std::string>>& allowed_includes() {
     t["planning"] = {"core", "model", "planning"};
     t["motion"] = {"core", "model", "planning", "motion"};
     t["io"] = {"core", "model", "planning", "io"};
-    t["robot"] = {"core", "robot"};
+    t["robot"] = {"core", "model", "robot"};
     t["urdf"] = {"core", "model", "planning", "motion", "robot", "urdf"};
     t["pipeline"] = {"core",     "model",  "estimation", "optimization",
                      "planning", "motion", "robot",      "pipeline"};

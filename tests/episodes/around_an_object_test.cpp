@@ -131,8 +131,9 @@ TEST(AroundAnObject, APlannerThatIsNotToldOfTheShakerRunsIntoItAndTheMockSaysSo)
   // The same example with a planner that does not know the objects: the mock's own collision
   // check (finger and palm footprints against the objects) stops the arm. Told of them later
   // (set_known_objects), the same planner goes around as in the test above.
-  const scenario::Scenario s = scenario::load_scenario_file(
-      std::string(WRENCH_BALANCING_SOURCE_DIR) + "/examples/scenarios/around_an_object.yaml");
+  scenario::Scenario s = scenario::load_scenario_file(std::string(WRENCH_BALANCING_SOURCE_DIR) +
+                                                      "/examples/scenarios/around_an_object.yaml");
+  s.simulation.object_camera = false;  // nor does the cell's camera report them
   pipeline::StandardPlannerConfig blind = configure(s).planner;
   blind.known_objects.clear();
   pipeline::StandardPlanner planner(blind);
@@ -149,6 +150,40 @@ TEST(AroundAnObject, APlannerThatIsNotToldOfTheShakerRunsIntoItAndTheMockSaysSo)
   ASSERT_FALSE(around.requests.empty());
   EXPECT_EQ(around.requests.front().report.outcome, pipeline::BalanceOutcome::kBalanced);
   EXPECT_EQ(around.final_truth.collisions, 0) << around.final_truth.last_collision;
+}
+
+TEST(AroundAnObject, AShakerPutDownAfterTheStartIsSeenByTheCameraAndAvoided) {
+  // The same example with the shaker put down at t = 0.2 s, before the first plan: the scenario's
+  // objects do not list it, so the planner knows it only from the cell's camera
+  // (robot::ObjectSource). With the camera the arm goes around it; without, it runs into it.
+  scenario::Scenario s = scenario::load_scenario_file(std::string(WRENCH_BALANCING_SOURCE_DIR) +
+                                                      "/examples/scenarios/around_an_object.yaml");
+  const auto shaker =
+      std::find_if(s.objects.begin(), s.objects.end(),
+                   [](const model::PlacedObject& o) { return o.name == "salt shaker"; });
+  ASSERT_NE(shaker, s.objects.end());
+  scenario::SimulationEvent put_down;
+  put_down.t = 0.2;
+  put_down.add = *shaker;
+  s.objects.erase(shaker);
+  s.simulation.events.push_back(put_down);
+  EpisodeOptions options;
+  options.stop_when_done = true;
+  for (const bool camera : {true, false}) {
+    SCOPED_TRACE(camera ? "with the object camera" : "without it");
+    s.simulation.object_camera = camera;
+    const EpisodeResult ep = run_episode(s, options);
+    ASSERT_FALSE(ep.requests.empty());
+    if (camera) {
+      EXPECT_EQ(ep.requests.front().report.outcome, pipeline::BalanceOutcome::kBalanced)
+          << ep.requests.front().report.reason << ": " << ep.requests.front().plan_message;
+      EXPECT_EQ(ep.final_truth.collisions, 0) << ep.final_truth.last_collision;
+    } else {
+      EXPECT_GE(ep.final_truth.collisions, 1);
+      EXPECT_NE(ep.final_truth.last_collision.find("salt shaker"), std::string::npos)
+          << ep.final_truth.last_collision;
+    }
+  }
 }
 
 }  // namespace

@@ -117,6 +117,9 @@ simulation:
   EXPECT_EQ(s.simulation.events[0].add->name, "cup");
   EXPECT_EQ(*s.simulation.events[1].remove, "cup");
   EXPECT_EQ(s.simulation.seed, 7u);
+  EXPECT_TRUE(s.simulation.object_camera);  // by default
+  EXPECT_FALSE(load_scenario_string("tray: {}\nsimulation: {object_camera: false}")
+                   .simulation.object_camera);
 }
 
 TEST(Scenario, UnknownKeysNameThePathAndLine) {

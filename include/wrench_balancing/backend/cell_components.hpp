@@ -112,9 +112,11 @@ void sample_sensor(SensorChannel& s, int arm, robot::Time t, const SimCellConfig
   s.latest.F_S = reading;
 }
 
-/// The camera's stream: the latest tray pose and when the next one is due.
+/// The camera's stream: the latest tray pose, the objects it sees, and when the next frame is
+/// due.
 struct VisionChannel {
   robot::TrayPoseSample latest;
+  robot::ObjectsSample objects;
   double next_sample = 0.0;
 };
 
@@ -148,6 +150,21 @@ class SimTrayCamera final : public SimComponent<robot::TrayPoseSource> {
   const VisionChannel* channel_;
 };
 
+/// The camera's view of the objects on the tray: the latest snapshot of its channel.
+class SimObjectCamera final : public SimComponent<robot::ObjectSource> {
+ public:
+  explicit SimObjectCamera(const VisionChannel& channel)
+      : SimComponent("object camera"), channel_(&channel) {}
+  robot::ReturnType read(robot::ObjectsSample& s) noexcept override {
+    if (!active() || channel_->objects.objects == nullptr) return robot::ReturnType::kError;
+    s = channel_->objects;  // copies a pointer
+    return robot::ReturnType::kOk;
+  }
+
+ private:
+  const VisionChannel* channel_;
+};
+
 /// Simulated time: sleeping advances the cell's physics to the wake-up time.
 class SimClock final : public robot::Clock {
  public:
@@ -160,13 +177,31 @@ class SimClock final : public robot::Clock {
   SimulatedCell& cell_;
 };
 
+/// True when two object lists have the same names and footprints, in order.
+inline bool same_objects(const std::vector<model::PlacedObject>& a,
+                         const std::vector<model::PlacedObject>& b) noexcept {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i].name != b[i].name || a[i].footprint.vertices() != b[i].footprint.vertices()) {
+      return false;
+    }
+  }
+  return true;
+}
+
 /// Samples the camera at time t when a frame is due: the true tray pose X_BT with the configured
-/// noise (6 normal numbers from `rng`), dropouts and offsets.
+/// noise (6 normal numbers from `rng`), dropouts and offsets, and the objects on the tray (a new
+/// snapshot only when they changed, so that the planner regrows its obstacles only then).
 inline void sample_vision(VisionChannel& v, robot::Time t, const RigidTransform& X_BT,
+                          const std::vector<model::PlacedObject>& objects,
                           const SimCellConfig& config, std::mt19937& rng) {
   if (t + 1e-12 < v.next_sample) return;
   v.next_sample += 1.0 / config.vision_rate;
   if (find_active_fault(config.faults, FaultKind::kVisionDropout, -1, t) != nullptr) return;
+  if (v.objects.objects == nullptr || !same_objects(*v.objects.objects, objects)) {
+    v.objects.objects = std::make_shared<const std::vector<model::PlacedObject>>(objects);
+  }
+  v.objects.stamp = t;
   std::normal_distribution<double> n01(0.0, 1.0);
   RigidTransform X = X_BT;
   X.translation() += config.vision_position_noise * Vector3(n01(rng), n01(rng), n01(rng));
@@ -360,7 +395,9 @@ struct SimCellComponents {
         sensor_components{SimWrenchSensor(sensors[0], arm_name(config, 0) + " F/T sensor"),
                           SimWrenchSensor(sensors[1], arm_name(config, 1) + " F/T sensor")},
         camera(vision),
-        clock(cell) {}
+        object_camera(vision),
+        clock(cell),
+        with_object_camera(config.object_camera) {}
   SimCellComponents(const SimCellComponents&) = delete;
   SimCellComponents& operator=(const SimCellComponents&) = delete;
 
@@ -374,6 +411,7 @@ struct SimCellComponents {
     }
     c.tray_pose = &camera;
     c.clock = &clock;
+    if (with_object_camera) c.objects = &object_camera;
     return c;
   }
 
@@ -385,7 +423,9 @@ struct SimCellComponents {
   std::array<SimGripper, 2> gripper_components;
   std::array<SimWrenchSensor, 2> sensor_components;
   SimTrayCamera camera;
+  SimObjectCamera object_camera;
   SimClock clock;
+  bool with_object_camera;  ///< SimCellConfig::object_camera
 };
 
 /// The joints of arm `arm` at its initial grasp (SimCellConfig::initial_grasps) by IK.

@@ -98,6 +98,10 @@ struct SimCellConfig {
   double vision_rate = 30.0;              ///< [Hz]
   double vision_position_noise = 0.0005;  ///< [m] std per axis
   double vision_rotation_noise = 0.002;   ///< [rad] std per axis
+  /// The camera also reports the objects on the tray (robot::ObjectSource, their true
+  /// footprints, at vision_rate): the planner then avoids objects put down after the start too.
+  /// false: the cell has no object source, and the planner knows only the scenario's objects.
+  bool object_camera = true;
 
   double arm_time_constant = 0.01;  ///< first-order joint tracking lag [s]
   /// A reference further than this from the measured joints is refused [rad].

@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <wrench_balancing/core/status.hpp>
 #include <wrench_balancing/core/types.hpp>
@@ -27,6 +28,9 @@ struct PlanRequest {
   std::array<planning::ContactWaypoint, 2> grasps{};  ///< where the grippers are now
   std::array<robot::JointVector, 2> q{};              ///< the arms' joints now [rad]
   RigidTransform X_BT = RigidTransform::Identity();   ///< tray pose (vision)
+  /// The objects seen on the tray now (the cell's robot::ObjectSource); null: the planner
+  /// avoids the objects it was configured with. A shared snapshot: copying it allocates nothing.
+  std::shared_ptr<const std::vector<model::PlacedObject>> objects;
   /// Target grasp points p1*, p2* chosen by the caller: when set, the planner skips Problem 1
   /// and plans to these (e.g. `wrench_balancing plan --target1 X Y --target2 X Y`).
   std::optional<std::array<Vector2, 2>> targets;

@@ -268,6 +268,8 @@ class Balancer {
                  robot::Time now);
   void do_checking(robot::Time now);
   void do_executing(robot::Time now);
+  /// Every component of the cell, the optional object source last (null when absent).
+  std::array<robot::Component*, 8> components() const noexcept;
 
   robot::Cell cell_;
   BalancePlanner& planner_;

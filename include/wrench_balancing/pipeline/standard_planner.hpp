@@ -107,7 +107,8 @@ class StandardPlanner final : public BalancePlanner {
   const planning::ObstacleSet& objects() const noexcept { return objects_; }
   /// Replaces StandardPlannerConfig::known_objects: the objects on the tray changed (another
   /// scenario on the same tray, or an object seen put down). The DMG does not depend on them, so
-  /// this is cheap; reuse one planner rather than building a DMG per tray load.
+  /// this is cheap; reuse one planner rather than building a DMG per tray load. A request that
+  /// carries objects (PlanRequest::objects, from the cell's camera) sets them this way.
   void set_known_objects(const std::vector<model::PlacedObject>& objects);
   /// Reach floods computed so far per arm (the cache keeps them while the pose holds).
   std::array<int, 2> reach_floods() const noexcept { return reach_cache_.floods(); }
@@ -155,6 +156,8 @@ class StandardPlanner final : public BalancePlanner {
   std::array<planning::NodeMask, 2> retry_masks_;     ///< reach masks plus the refused nodes
   std::array<std::vector<double>, 2> target_angles_;  ///< per node: the angle to aim at
   optimization::BalancingResult last_opt_;
+  /// The last request's objects snapshot (PlanRequest::objects) taken into known_objects.
+  std::shared_ptr<const std::vector<model::PlacedObject>> seen_objects_;
   planning::InHandProblem in_hand_problem_;
   planning::InHandPlan last_in_hand_;
 };

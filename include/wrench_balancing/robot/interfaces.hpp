@@ -14,10 +14,13 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string_view>
+#include <vector>
 
 #include <wrench_balancing/core/types.hpp>
 #include <wrench_balancing/core/wrench.hpp>
+#include <wrench_balancing/model/tray.hpp>
 
 namespace wrench_balancing::robot {
 
@@ -181,6 +184,23 @@ class TrayPoseSource : public Component {
   virtual ReturnType read(TrayPoseSample& sample) noexcept = 0;
 };
 
+/// The objects a perception system sees on the tray: footprints in the tray frame T and names
+/// (what the planner avoids; mass and height may be 0 when unknown). A snapshot is replaced,
+/// never changed in place, so that handing it on copies a pointer: no allocation on the tick.
+struct ObjectsSample {
+  Time stamp = 0.0;
+  std::shared_ptr<const std::vector<model::PlacedObject>> objects;  ///< null: nothing seen yet
+};
+
+/// Objects on the tray, e.g. from the camera that tracks the tray. Optional in a Cell: without
+/// it the planner avoids the objects it was configured with (StandardPlannerConfig). read() is a
+/// real-time call like the others: a source fed by a perception thread publishes each new
+/// snapshot so that read() neither locks nor copies the list.
+class ObjectSource : public Component {
+ public:
+  virtual ReturnType read(ObjectsSample& sample) noexcept = 0;
+};
+
 /// The cell as the Balancer sees it: index 0 is arm/gripper/sensor 1 (the right arm, holding
 /// the tray's -x side), index 1 is arm 2 (the left arm, +x side). Non-owning.
 struct Cell {
@@ -189,6 +209,7 @@ struct Cell {
   std::array<WrenchSensor*, 2> sensors{nullptr, nullptr};
   TrayPoseSource* tray_pose = nullptr;
   Clock* clock = nullptr;
+  ObjectSource* objects = nullptr;  ///< optional (not part of complete())
 
   bool complete() const noexcept {
     for (int i = 0; i < 2; ++i) {

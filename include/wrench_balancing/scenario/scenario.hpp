@@ -176,6 +176,9 @@ struct SimulationSection {
   /// Compliance of grasp 1 and grasp 2, which splits the load's moment between the arms on the
   /// mock (model/grasp_statics.hpp). Equal by default: an even split.
   std::array<model::GraspStiffness, 2> grasp_stiffness{};
+  /// The simulated camera also reports the objects on the tray, so that the planner avoids
+  /// objects put down after the start (backend::SimCellConfig::object_camera).
+  bool object_camera = true;
 };
 
 /// A whole scenario file.

@@ -22,6 +22,7 @@ simulation:
   seed: 7
   duration_s: 5
   force_noise: 0.05
+  object_camera: false
   grasp_stiffness:
     - {translational: 2.0e4, rotational: 10}
     - {translational: 1.0e4, rotational: 5}
