@@ -153,20 +153,17 @@ TEST(AroundAnObject, APlannerThatIsNotToldOfTheShakerRunsIntoItAndTheMockSaysSo)
 }
 
 TEST(AroundAnObject, AShakerPutDownAfterTheStartIsSeenByTheCameraAndAvoided) {
-  // The same example with the shaker put down at t = 0.2 s, before the first plan: the scenario's
-  // objects do not list it, so the planner knows it only from the cell's camera
-  // (robot::ObjectSource). With the camera the arm goes around it; without, it runs into it.
+  // examples/scenarios/put_down_later.yaml: around_an_object.yaml with the shaker put down at
+  // t = 0.2 s, before the first plan. The scenario's objects do not list it, so the planner knows
+  // it only from the cell's camera (robot::ObjectSource). With the camera the arm goes around it;
+  // without, it runs into it.
   scenario::Scenario s = scenario::load_scenario_file(std::string(WRENCH_BALANCING_SOURCE_DIR) +
-                                                      "/examples/scenarios/around_an_object.yaml");
-  const auto shaker =
-      std::find_if(s.objects.begin(), s.objects.end(),
-                   [](const model::PlacedObject& o) { return o.name == "salt shaker"; });
-  ASSERT_NE(shaker, s.objects.end());
-  scenario::SimulationEvent put_down;
-  put_down.t = 0.2;
-  put_down.add = *shaker;
-  s.objects.erase(shaker);
-  s.simulation.events.push_back(put_down);
+                                                      "/examples/scenarios/put_down_later.yaml");
+  ASSERT_EQ(s.simulation.events.size(), 1u);
+  ASSERT_TRUE(s.simulation.events[0].add.has_value());
+  EXPECT_EQ(s.simulation.events[0].add->name, "salt shaker");
+  EXPECT_TRUE(std::none_of(s.objects.begin(), s.objects.end(),
+                           [](const model::PlacedObject& o) { return o.name == "salt shaker"; }));
   EpisodeOptions options;
   options.stop_when_done = true;
   for (const bool camera : {true, false}) {

@@ -17,7 +17,7 @@ const std::string kExamples = std::string(WRENCH_BALANCING_SOURCE_DIR) + "/examp
 
 TEST(ExampleScenarios, EachOneRunsThroughTheWholeLoopOnTheMock) {
   for (const char* name : {"paper_force_balancing.yaml", "paper_torque_balancing.yaml",
-                           "paper_both.yaml", "around_an_object.yaml"}) {
+                           "paper_both.yaml", "around_an_object.yaml", "put_down_later.yaml"}) {
     SCOPED_TRACE(name);
     const scenario::Scenario s = scenario::load_scenario_file(kExamples + name);
     EpisodeOptions options;
