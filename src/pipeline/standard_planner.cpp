@@ -89,6 +89,7 @@ StandardPlanner::StandardPlanner(const StandardPlannerConfig& config)
 }
 
 void StandardPlanner::set_known_objects(const std::vector<model::PlacedObject>& objects) {
+  seen_objects_.reset();  // the next request's snapshot, if any, is taken again
   config_.known_objects = objects;
   object_clearances_.assign(objects.size(), config_.object_clearance);
   objects_ = planning::ObstacleSet{};
