@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <string>
 
 #include <wrench_balancing/mujoco/mujoco_cell.hpp>
 #include <wrench_balancing/sim/episode.hpp>
@@ -64,6 +65,33 @@ TEST(MujocoEpisode, BalancesTheMugOnThePaperTray) {
   EXPECT_LT(ep.final_truth.wrenches.tau_e.norm(), 0.25 * ep.initial_truth.wrenches.tau_e.norm());
   EXPECT_LT(ep.final_truth.max_grasp_slip, 0.001);
   EXPECT_EQ(ep.final_truth.collisions, 0);
+}
+
+// examples/scenarios/put_down_later.yaml on MuJoCo, where the truth of a collision is the
+// physics' own contact between the finger and the shaker, not the planner's geometry: with the
+// object camera the planner sees the shaker put down at 0.2 s and the finger never touches it;
+// without it the finger runs into the shaker.
+TEST(MujocoEpisode, AShakerPutDownAfterTheStartIsAvoidedOnlyWhenTheCameraSeesIt) {
+  scenario::Scenario s = scenario::load_scenario_file(std::string(WRENCH_BALANCING_SOURCE_DIR) +
+                                                      "/examples/scenarios/put_down_later.yaml");
+  EpisodeOptions options;
+  options.stop_when_done = true;
+  for (const bool camera : {true, false}) {
+    SCOPED_TRACE(camera ? "with the object camera" : "without it");
+    s.simulation.object_camera = camera;
+    const EpisodeResult ep = run_episode(s, options, Backend::kMujoco);
+    ASSERT_FALSE(ep.requests.empty());
+    if (camera) {
+      ASSERT_FALSE(ep.dropped) << ep.final_truth.failure;
+      EXPECT_EQ(ep.requests.front().report.outcome, pipeline::BalanceOutcome::kBalanced)
+          << ep.requests.front().report.reason;
+      EXPECT_EQ(ep.final_truth.collisions, 0) << ep.final_truth.last_collision;
+    } else {
+      EXPECT_GE(ep.final_truth.collisions, 1);
+      EXPECT_NE(ep.final_truth.last_collision.find("salt shaker"), std::string::npos)
+          << ep.final_truth.last_collision;
+    }
+  }
 }
 
 // The built-in demo's first request (`wrench_balancing simulate --backend mujoco`; the scenario
