@@ -108,7 +108,8 @@ class StandardPlanner final : public BalancePlanner {
   /// Replaces StandardPlannerConfig::known_objects: the objects on the tray changed (another
   /// scenario on the same tray, or an object seen put down). The DMG does not depend on them, so
   /// this is cheap; reuse one planner rather than building a DMG per tray load. A request that
-  /// carries objects (PlanRequest::objects, from the cell's camera) sets them this way.
+  /// carries objects (PlanRequest::objects, from the cell's camera) sets them this way. Not
+  /// while plan() runs (e.g. in a Balancer's planning thread).
   void set_known_objects(const std::vector<model::PlacedObject>& objects);
   /// Reach floods computed so far per arm (the cache keeps them while the pose holds).
   std::array<int, 2> reach_floods() const noexcept { return reach_cache_.floods(); }
