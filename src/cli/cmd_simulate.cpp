@@ -215,6 +215,7 @@ void run_simulate(const SimulateArguments& args) {
         paths.push_back(contacts);
       }
       j["paths"] = paths;
+      j["avoided_objects"] = r.avoided_objects;  // what the planner knew of (docs/pipeline.md)
       if (!r.plan_message.empty()) j["plan_message"] = r.plan_message;
       requests.push_back(j);
     }

@@ -278,6 +278,8 @@ std::unique_ptr<BalancePlan> StandardPlanner::plan(const PlanRequest& request) {
     seen_objects_ = request.objects;
   }
   update_objects(request);
+  for (const model::PlacedObject& o : config_.known_objects)
+    plan->avoided_objects.push_back(o.name);
 
   // 1. Problem 1 (eq. 10), started from the current grasps among the other starts; or the
   // caller's targets.

@@ -55,6 +55,7 @@ RequestRecord request_record(const pipeline::Balancer& balancer) {
   if (const pipeline::BalancePlan* plan = balancer.last_plan()) {
     record.plan_message = plan->message;
     record.plan_status = plan->status;
+    record.avoided_objects = plan->avoided_objects;
     if (plan->ok()) {
       record.paths = plan->paths;
       record.order = plan->order;

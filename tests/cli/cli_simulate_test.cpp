@@ -67,6 +67,12 @@ TEST(CliSimulate, TheDefaultDemoBalancesAndNoticesTheApple) {
   EXPECT_LT(json["requests"][1]["request_time_s"].get<double>(), 13.0);
   EXPECT_LT(json["final_torque_error_nm"].get<double>(), 0.01);
   EXPECT_EQ(json["collisions"].get<int>(), 0);
+  // The camera saw the apple put down: the second plan kept clear of it, the first could not.
+  const auto avoided = [&](std::size_t request) {
+    return json["requests"][request]["avoided_objects"].get<std::vector<std::string>>();
+  };
+  EXPECT_EQ(avoided(0), (std::vector<std::string>{"mug", "box"}));
+  EXPECT_EQ(avoided(1), (std::vector<std::string>{"mug", "box", "apple"}));
   // Each request's executed paths: per arm [x, y, theta] contacts, continuous (the motion
   // layer's 5 mm / 0.05 rad steps), and at least one arm moved.
   for (const auto& request : json["requests"]) {

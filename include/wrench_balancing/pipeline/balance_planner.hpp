@@ -82,6 +82,9 @@ struct BalancePlan {
   /// it otherwise, whatever the planner's obstacle policy.
   std::size_t obstacle_crossings = 0;
   std::size_t blocked_turns = 0;
+  /// Names of the objects the plan kept clear of (the planner's known objects, or the camera's
+  /// view the request carried).
+  std::vector<std::string> avoided_objects;
 
   [[nodiscard]] bool ok() const noexcept { return wrench_balancing::ok(status); }
 };

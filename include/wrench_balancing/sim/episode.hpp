@@ -85,8 +85,9 @@ struct RequestRecord {
   std::array<planning::ContactPath, 2> executed{};
   std::array<int, 2> order{0, 1};
   std::string plan_message;
-  Status plan_status = Status::kOk;   ///< the plan's status (kOk when the request had no plan)
-  double predicted_peak_force = 0.0;  ///< max over arms [N]
+  Status plan_status = Status::kOk;  ///< the plan's status (kOk when the request had no plan)
+  std::vector<std::string> avoided_objects;  ///< BalancePlan::avoided_objects
+  double predicted_peak_force = 0.0;         ///< max over arms [N]
 };
 
 struct EpisodeResult {
