@@ -238,6 +238,13 @@ void run_simulate(const SimulateArguments& args) {
     std::cout << "  COM estimate (" << fmt(rep.p_com.x() * 1000, 1) << ", "
               << fmt(rep.p_com.y() * 1000, 1) << ") mm; arm order " << r.order[0] + 1 << " then "
               << r.order[1] + 1 << "\n";
+    if (!r.avoided_objects.empty()) {
+      std::cout << "  paths kept clear of:";
+      for (std::size_t i = 0; i < r.avoided_objects.size(); ++i) {
+        std::cout << (i == 0 ? " " : ", ") << r.avoided_objects[i];
+      }
+      std::cout << "\n";
+    }
     // "after" exists only when the move was executed and verified.
     const bool moved = rep.outcome == pipeline::BalanceOutcome::kBalanced;
     auto after = [&](double v, int precision) { return moved ? fmt(v, precision) : "-"; };

@@ -94,6 +94,21 @@ TEST(CliSimulate, TheDefaultDemoBalancesAndNoticesTheApple) {
   }
 }
 
+// The text a newcomer reads (`scripts/demo`): each request's table, with the objects its paths
+// kept clear of, the apple only after it was put down.
+TEST(CliSimulate, TheDemoTextNamesWhatEachPlanKeptClearOf) {
+  const auto run = run_cli({"simulate", "--no-files"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::size_t second = run.out.find("request 2 at t = ");
+  ASSERT_NE(second, std::string::npos) << run.out;
+  const std::string first_request = run.out.substr(0, second);
+  const std::string second_request = run.out.substr(second);
+  EXPECT_NE(first_request.find("paths kept clear of: mug, box\n"), std::string::npos) << run.out;
+  EXPECT_NE(second_request.find("paths kept clear of: mug, box, apple\n"), std::string::npos)
+      << run.out;
+  EXPECT_NE(run.out.find("outcome: balanced"), std::string::npos) << run.out;
+}
+
 // --trace-period sets the trace's row spacing; the trace carries the measured arm forces the
 // safety monitor reads next to the cell's truth. A period of 0 is refused with exit code 2.
 TEST(CliSimulate, TracePeriodSetsTheRowSpacing) {
