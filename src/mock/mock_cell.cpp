@@ -241,7 +241,9 @@ struct MockCell::Impl {
     }
   }
 
-  void sample_vision() { backend::sample_vision(vision, t, config.X_BT, truth.objects, config, rng); }
+  void sample_vision() {
+    backend::sample_vision(vision, t, config.X_BT, truth.objects, config, rng);
+  }
 
   void step(double dt) {
     t += dt;
