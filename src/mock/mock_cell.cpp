@@ -176,7 +176,6 @@ struct MockCell::Impl {
           if (involved && moving && !a.stopped) {
             a.stopped = true;
             a.q_ref = a.q;
-            a.qd_ref.setZero(a.q.size());
             truth.last_collision += "; arm " + std::to_string(i + 1) + " stopped";
           }
         }

@@ -17,6 +17,8 @@
 
 #include <nlopt.hpp>
 
+#include <wrench_balancing/core/angles.hpp>
+
 #include "nlopt_outcome.hpp"
 
 namespace wrench_balancing::optimization {
@@ -366,51 +368,13 @@ void add_grid_starts(const BalancingCost& cost, const std::vector<Vector2>& c1,
   }
 }
 
-// Distance between two convex polygons given by their vertices, 0 when they overlap [m]. They
-// are disjoint when some edge normal of either separates their projections (separating axes);
-// the distance of disjoint convex polygons is then the least vertex-to-edge distance.
-double convex_distance(const std::vector<Vector2>& a, const std::vector<Vector2>& b) noexcept {
-  const auto separated_along_edges_of = [](const std::vector<Vector2>& p,
-                                           const std::vector<Vector2>& q) {
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      const Vector2 e = p[(i + 1) % p.size()] - p[i];
-      const Vector2 n(-e.y(), e.x());
-      double p_lo = std::numeric_limits<double>::infinity(), p_hi = -p_lo;
-      double q_lo = p_lo, q_hi = -p_lo;
-      for (const Vector2& v : p) {
-        p_lo = std::min(p_lo, n.dot(v));
-        p_hi = std::max(p_hi, n.dot(v));
-      }
-      for (const Vector2& v : q) {
-        q_lo = std::min(q_lo, n.dot(v));
-        q_hi = std::max(q_hi, n.dot(v));
-      }
-      if (q_lo > p_hi || p_lo > q_hi) return true;
-    }
-    return false;
-  };
-  if (!separated_along_edges_of(a, b) && !separated_along_edges_of(b, a)) return 0.0;
-  double d = std::numeric_limits<double>::infinity();
-  const auto vertices_to_edges = [&d](const std::vector<Vector2>& p,
-                                      const std::vector<Vector2>& q) {
-    for (const Vector2& v : p) {
-      for (std::size_t j = 0; j < q.size(); ++j) {
-        d = std::min(d, model::distance_to_segment(v, q[j], q[(j + 1) % q.size()]));
-      }
-    }
-  };
-  vertices_to_edges(a, b);
-  vertices_to_edges(b, a);
-  return d;
-}
-
 }  // namespace
 
 double pair_cost_lower_bound(const BalancingCost& cost, const ConvexPiece& a,
                              const ConvexPiece& b) {
   const auto& va = a.polygon.vertices();
   const auto& vb = b.polygon.vertices();
-  if (convex_distance(va, vb) < 1e-5) return 0.0;  // |d| may vanish: eq. (3) degenerates
+  if (a.polygon.distance_to(b.polygon) < 1e-5) return 0.0;  // |d| may vanish: eq. (3) degenerates
   double d_max = 0.0;  // the largest |p2 - p1|, reached at a pair of vertices
   for (const Vector2& p : va) {
     for (const Vector2& q : vb) d_max = std::max(d_max, (q - p).norm());
@@ -418,11 +382,9 @@ double pair_cost_lower_bound(const BalancingCost& cost, const ConvexPiece& a,
   const BalancingWeights& w = cost.weights();
   const Vector3& com = cost.p_com();
   const Vector2 c = com.head<2>();
-  // The midpoints (p1 + p2) / 2 come within r of c iff `a` comes within 2 r of 2 c - p2.
-  std::vector<Vector2> reflected;
-  reflected.reserve(vb.size());
-  for (const Vector2& q : vb) reflected.push_back(2.0 * c - q);
-  const double to_midpoints = 0.5 * convex_distance(va, reflected);
+  // The midpoints (p1 + p2) / 2 come within r of c iff `a` comes within 2 r of 2 c - p2: `b`
+  // turned by pi about c.
+  const double to_midpoints = 0.5 * a.polygon.distance_to(b.polygon.transformed(kPi, 2.0 * c));
   double force_weight = w.alpha, torque_weight = w.beta, constant = w.beta * com.z() * com.z();
   if (w.form == CostForm::kWrench) {
     const Vector3& f = cost.f_com();

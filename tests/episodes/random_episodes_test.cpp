@@ -85,8 +85,8 @@ TEST_P(RandomEpisodes, SeededEpisodesNeverExceedAPayload) {
     planner.set_known_objects(s.objects);
     const EpisodeResult ep = run_episode(s, planner);
     ASSERT_FALSE(ep.dropped) << ep.final_truth.failure;
-    // The planner knows the objects on the tray at the start; the late box lands where no
-    // gripper passes in these seeds (objects put down later are not known to it).
+    // The planner knows the objects on the tray at the start, and the cell's camera reports
+    // the late box once it is down.
     EXPECT_EQ(ep.final_truth.collisions, 0) << ep.final_truth.last_collision;
     EXPECT_LE(ep.max_arm_force, limits.max_force);
     EXPECT_LE(ep.max_arm_torque, limits.max_torque);

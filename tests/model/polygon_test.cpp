@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <wrench_balancing/core/angles.hpp>
 #include <wrench_balancing/model/tray.hpp>
 
@@ -56,6 +58,19 @@ TEST(Polygon2, IntersectionTests) {
   EXPECT_FALSE(a.intersects_segment(Vector2(-1, 1.5), Vector2(2, 1.5)));
   const Polygon2 moved = a.transformed(kPi / 2, Vector2(5, 0));
   EXPECT_TRUE(moved.contains(Vector2(4.5, 0.5)));
+}
+
+TEST(Polygon2, DistanceBetweenPolygons) {
+  const Polygon2 unit = Polygon2::rectangle(0, 0, 1, 1);
+  EXPECT_DOUBLE_EQ(unit.distance_to(Polygon2::rectangle(2, 0, 3, 1)), 1.0);  // side by side
+  EXPECT_DOUBLE_EQ(unit.distance_to(Polygon2::rectangle(2, 2, 3, 3)), std::sqrt(2.0));  // corners
+  EXPECT_DOUBLE_EQ(Polygon2::rectangle(2, 0, 3, 1).distance_to(unit), 1.0);             // symmetric
+  EXPECT_EQ(unit.distance_to(Polygon2::rectangle(0.5, 0.5, 2, 2)), 0.0);      // overlapping
+  EXPECT_EQ(unit.distance_to(Polygon2::rectangle(0.2, 0.2, 0.4, 0.4)), 0.0);  // inside
+  // A vertex of one against an edge of the other (not vertex to vertex): the triangle's apex
+  // is 0.5 above the square's top edge.
+  const Polygon2 triangle({{-1.0, 3.0}, {0.5, 1.5}, {2.0, 3.0}});
+  EXPECT_DOUBLE_EQ(unit.distance_to(triangle), 0.5);
 }
 
 TEST(Polygon2, InvalidGeometryIsRejectedWithItsName) {

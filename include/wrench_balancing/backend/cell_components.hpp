@@ -225,8 +225,8 @@ inline void sample_vision(VisionChannel& v, robot::Time t, const RigidTransform&
 /// One simulated arm's joints and reference. The joints follow the reference as a first-order
 /// lag (SimCellConfig::arm_time_constant), as a stiff position controller does.
 struct SimArmState {
-  robot::JointVector q, qd;          ///< joints now [rad, rad/s]
-  robot::JointVector q_ref, qd_ref;  ///< the last accepted reference
+  robot::JointVector q, qd;  ///< joints now [rad, rad/s]
+  robot::JointVector q_ref;  ///< the last accepted reference (a velocity one is checked, unused)
   /// A protective stop (the mock's answer to a collision): the arm holds where it is and refuses
   /// every reference from then on, as a real controller does until an operator resets it.
   bool stopped = false;
@@ -234,7 +234,7 @@ struct SimArmState {
   /// At rest at joints q0, holding there.
   void start_at(const robot::JointVector& q0) {
     q = q_ref = q0;
-    qd = qd_ref = robot::JointVector::Zero(q0.size());
+    qd = robot::JointVector::Zero(q0.size());
   }
   /// One step of dt [s] of q' = (q_ref - q) / time_constant (exact for a constant reference).
   void follow_reference(double dt, double time_constant) noexcept {
@@ -326,12 +326,10 @@ class SimArm final : public SimComponent<robot::Arm> {
       return robot::ReturnType::kError;
     }
     state_->q_ref = c.position;
-    state_->qd_ref = feed_forward ? c.velocity : robot::JointVector::Zero(chain_->size());
     return robot::ReturnType::kOk;
   }
   robot::ReturnType hold() noexcept override {
     state_->q_ref = state_->q;
-    state_->qd_ref.setZero(state_->q.size());
     return robot::ReturnType::kOk;
   }
 
@@ -397,7 +395,7 @@ struct SimCellComponents {
         camera(vision),
         object_camera(vision),
         clock(cell),
-        with_object_camera(config.object_camera) {}
+        config_(&config) {}
   SimCellComponents(const SimCellComponents&) = delete;
   SimCellComponents& operator=(const SimCellComponents&) = delete;
 
@@ -411,7 +409,7 @@ struct SimCellComponents {
     }
     c.tray_pose = &camera;
     c.clock = &clock;
-    if (with_object_camera) c.objects = &object_camera;
+    if (config_->object_camera) c.objects = &object_camera;
     return c;
   }
 
@@ -425,7 +423,9 @@ struct SimCellComponents {
   SimTrayCamera camera;
   SimObjectCamera object_camera;
   SimClock clock;
-  bool with_object_camera;  ///< SimCellConfig::object_camera
+
+ private:
+  const SimCellConfig* config_;
 };
 
 /// The joints of arm `arm` at its initial grasp (SimCellConfig::initial_grasps) by IK.

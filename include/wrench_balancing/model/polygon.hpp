@@ -221,6 +221,16 @@ class Polygon2 {
     return contains(other.vertices_.front(), 0.0) || other.contains(vertices_.front(), 0.0);
   }
 
+  /// Distance between the two closed polygons [m]: 0 when they share a point, else the least
+  /// distance from a vertex of one to the boundary of the other.
+  double distance_to(const Polygon2& other) const noexcept {
+    if (intersects(other)) return 0.0;
+    double d = std::numeric_limits<double>::infinity();
+    for (const Vector2& v : vertices_) d = std::min(d, other.distance_to_boundary(v));
+    for (const Vector2& v : other.vertices_) d = std::min(d, distance_to_boundary(v));
+    return d;
+  }
+
   /// True when the closed segment [a, b] touches the polygon (crosses it or lies inside).
   bool intersects_segment(const Vector2& a, const Vector2& b) const noexcept {
     for (std::size_t i = 0; i < size(); ++i) {
